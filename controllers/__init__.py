@@ -1,0 +1,1 @@
+"""Walk-and-kick controllers built on placo (no physics imports)."""

@@ -1,0 +1,24 @@
+"""kickplan: plan a RoboCup humanoid attack as a path for the ball, check it under physics."""
+
+from kickplan.ballmodel import BallModel, load_ball_model
+from kickplan.errors import BallModelError, InvalidInput, InvalidScenario, KickplanError
+from kickplan.field import DEFAULT_FIELD, Field
+from kickplan.params import PlannerParams
+from kickplan.scenario import Scenario, load_scenario, parse_scenario
+
+__version__ = "0.1.0"
+
+__all__ = [
+    "BallModel",
+    "BallModelError",
+    "DEFAULT_FIELD",
+    "Field",
+    "InvalidInput",
+    "InvalidScenario",
+    "KickplanError",
+    "PlannerParams",
+    "Scenario",
+    "load_scenario",
+    "load_ball_model",
+    "parse_scenario",
+]

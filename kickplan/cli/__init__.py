@@ -1,0 +1,1 @@
+"""The ``kickplan`` command line (see :mod:`kickplan.cli.main`)."""

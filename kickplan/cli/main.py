@@ -1,0 +1,92 @@
+"""Entry point of the ``kickplan`` console script.
+
+Each subcommand lives in its own module exposing ``add_parser(subparsers)``,
+which adds its parser and sets ``func`` (a callable taking the parsed args and
+returning an exit code). Modules of the physics layers are imported to build
+their parsers, so they must import mujoco/placo only inside their ``run``:
+``kickplan plan`` and ``--help`` never load physics.
+"""
+
+from __future__ import annotations
+
+import argparse
+import importlib
+import importlib.util
+import sys
+from collections.abc import Sequence
+
+from kickplan.errors import KickplanError
+
+__all__ = ["main", "build_parser", "SUBCOMMANDS", "CALIBRATE_SUBCOMMANDS"]
+
+#: (name, module) of each top-level subcommand, in ``--help`` order.
+SUBCOMMANDS: tuple[tuple[str, str], ...] = (
+    ("plan", "kickplan.cli.plan"),
+    ("evaluate", "kickplan.cli.evaluate"),
+    ("expert-table", "kickplan.cli.expert_table"),
+    ("scene", "sim_mujoco.cli_scene"),
+    ("validate", "sim_mujoco.cli_validate"),
+)
+#: (name, module) of each ``kickplan calibrate`` subcommand.
+CALIBRATE_SUBCOMMANDS: tuple[tuple[str, str], ...] = (
+    ("ball", "sim_mujoco.cli_calibrate_ball"),
+    ("kick", "sim_mujoco.cli_calibrate_kick"),
+)
+
+
+def _available(module: str) -> bool:
+    try:
+        return importlib.util.find_spec(module) is not None
+    except ModuleNotFoundError:
+        return False
+
+
+def build_parser() -> argparse.ArgumentParser:
+    """The full argument parser (subcommands whose module is absent are left out)."""
+    parser = argparse.ArgumentParser(
+        prog="kickplan",
+        description=(
+            "Plan a RoboCup humanoid attack as a path for the ball (A* over kicks, after "
+            "Khokhlov et al., ICR 2020), replay the paper's 2D experiment, and check plans "
+            "under MuJoCo physics."
+        ),
+    )
+    sub = parser.add_subparsers(dest="command", metavar="COMMAND")
+    sub.required = True
+    for name, module in SUBCOMMANDS:
+        if _available(module):
+            importlib.import_module(module).add_parser(sub)
+    calibrate_modules = [(n, m) for n, m in CALIBRATE_SUBCOMMANDS if _available(m)]
+    if calibrate_modules:
+        cal = sub.add_parser(
+            "calibrate",
+            help="measure the ball model or the kick table in physics",
+            description="Measure in MuJoCo physics: `ball` fits ball models, `kick` the kick table.",
+        )
+        cal_sub = cal.add_subparsers(dest="calibrate_command", metavar="WHAT")
+        cal_sub.required = True
+        for _, module in calibrate_modules:
+            importlib.import_module(module).add_parser(cal_sub)
+    return parser
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    """Run the command line; returns the exit code (2 for unusable input)."""
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    try:
+        code = args.func(args)
+    except KickplanError as exc:
+        # One line naming the bad field, no traceback (SPEC section 4).
+        print(f"kickplan {args.command}: error: {exc}", file=sys.stderr)
+        return 2
+    except KeyboardInterrupt:
+        print(f"kickplan {args.command}: interrupted", file=sys.stderr)
+        return 130
+    except BrokenPipeError:
+        return 0
+    return int(code or 0)
+
+
+if __name__ == "__main__":  # pragma: no cover
+    sys.exit(main())

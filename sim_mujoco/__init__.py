@@ -1,0 +1,1 @@
+"""Physics world in MuJoCo: scenes, the world API, rendering and ball calibration."""
