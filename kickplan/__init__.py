@@ -4,6 +4,8 @@ from kickplan.ballmodel import BallModel, load_ball_model
 from kickplan.errors import BallModelError, InvalidInput, InvalidScenario, KickplanError
 from kickplan.field import DEFAULT_FIELD, Field
 from kickplan.params import PlannerParams
+from kickplan.plan import Kick, Plan
+from kickplan.planner import HEURISTICS, Planner, plan_attack, plan_scenario
 from kickplan.scenario import Scenario, load_scenario, parse_scenario
 
 __version__ = "0.1.0"
@@ -13,7 +15,13 @@ __all__ = [
     "BallModelError",
     "DEFAULT_FIELD",
     "Field",
+    "HEURISTICS",
     "InvalidInput",
+    "Kick",
+    "Plan",
+    "Planner",
+    "plan_attack",
+    "plan_scenario",
     "InvalidScenario",
     "KickplanError",
     "PlannerParams",

@@ -1,0 +1,59 @@
+"""Options and helpers shared by several subcommands."""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+
+from kickplan.ballmodel import BallModel, load_ball_model
+from kickplan.errors import InvalidInput
+from kickplan.params import PlannerParams
+
+__all__ = ["add_ball_model_option", "resolve_ball_model", "parse_float_list", "stderr_is_tty"]
+
+
+def add_ball_model_option(parser: argparse.ArgumentParser) -> None:
+    """``--ball-model constant|deceleration|FILE`` (a FILE as ``kickplan calibrate ball`` writes)."""
+    parser.add_argument(
+        "--ball-model",
+        metavar="MODEL",
+        default=None,
+        help=(
+            "ball model for the planner: 'constant' (the paper's constant speed), "
+            "'deceleration' (params.deceleration, default 0.5 m/s^2), or a ball_model.json "
+            "written by `kickplan calibrate ball` (default: the scenario's params)"
+        ),
+    )
+
+
+def resolve_ball_model(value: str | None, params: PlannerParams) -> PlannerParams:
+    """Apply ``--ball-model`` to ``params`` (None keeps them)."""
+    if value is None:
+        return params
+    if value == "constant":
+        return params.with_ball_model(BallModel("constant", ball_speed=params.ball_speed))
+    if value == "deceleration":
+        decel = params.ball_model.deceleration
+        return params.with_ball_model(BallModel("deceleration", deceleration=decel))
+    if not Path(value).exists():
+        raise InvalidInput(
+            "--ball-model", f"{value!r} is neither 'constant', 'deceleration' nor an existing file"
+        )
+    return params.with_ball_model(load_ball_model(value))
+
+
+def parse_float_list(text: str, name: str) -> tuple[float, ...]:
+    """``"2,4"`` → ``(2.0, 4.0)``, with a one-line error naming ``name``."""
+    try:
+        values = tuple(float(v) for v in text.split(",") if v.strip())
+    except ValueError:
+        raise InvalidInput(name, f"expected comma-separated numbers, got {text!r}") from None
+    if not values:
+        raise InvalidInput(name, "expected at least one number")
+    return values
+
+
+def stderr_is_tty() -> bool:
+    """Progress bars only on a terminal."""
+    return sys.stderr.isatty()

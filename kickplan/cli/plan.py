@@ -1,0 +1,168 @@
+"""``kickplan plan``: plan one scenario, or a JSON-lines batch (SPEC section 4)."""
+
+from __future__ import annotations
+
+import argparse
+import dataclasses
+import json
+import math
+import sys
+from pathlib import Path
+from typing import Any
+
+from kickplan.cli.common import add_ball_model_option, resolve_ball_model
+from kickplan.data import EXAMPLE_SCENARIO, data_path
+from kickplan.errors import InvalidInput, KickplanError
+from kickplan.plan import Plan
+from kickplan.planner import HEURISTICS, Planner
+from kickplan.scenario import Scenario, load_scenario, parse_scenario_json
+
+__all__ = ["add_parser", "run", "format_plan"]
+
+EXAMPLES = """examples:
+  kickplan plan --example --plot plan.png      # the bundled example scenario, with its picture
+  kickplan plan scenario.json --json            # one JSON object (SPEC section 4)
+  kickplan plan --batch scenarios.jsonl --json  # one result per input line
+"""
+
+
+def add_parser(subparsers: Any) -> argparse.ArgumentParser:
+    p = subparsers.add_parser(
+        "plan",
+        help="plan an attack (A* over kicks) for a scenario",
+        description=(
+            "Plan the ball's path to the opponent goal as a sequence of kicks (A* over a "
+            "10 cm grid, costs in seconds). The default 'paper' heuristic is the paper's "
+            "Alg. 2 and is not admissible; 'admissible' returns the optimal plan, 'zero' "
+            "is Dijkstra."
+        ),
+        epilog=EXAMPLES,
+        formatter_class=argparse.RawDescriptionHelpFormatter,
+    )
+    p.add_argument("scenario", nargs="?", help="scenario JSON file (SPEC section 4)")
+    p.add_argument("--example", action="store_true", help="plan the bundled example scenario")
+    p.add_argument("--heuristic", choices=HEURISTICS, default="paper", help="A* heuristic (default: paper)")
+    p.add_argument("--json", action="store_true", help="print one JSON object per plan")
+    p.add_argument(
+        "--batch", metavar="FILE.jsonl", help="plan one scenario per line ('-' for stdin)"
+    )
+    p.add_argument("--plot", metavar="OUT.png", help="draw the field, robots and plan (one scenario)")
+    add_ball_model_option(p)
+    p.set_defaults(func=run)
+    return p
+
+
+def format_plan(plan: Plan, scenario: Scenario) -> str:
+    """Human-readable plan."""
+    lines = []
+    if not plan.ok:
+        lines.append(f"no path to the goal (expanded {plan.expanded} states, {plan.plan_ms:.2f} ms)")
+        return "\n".join(lines)
+    kx, ky = scenario.teammates[plan.kicker]
+    lines.append(
+        f"plan: {len(plan.kicks)} kick(s), cost {plan.cost:.3f} s "
+        f"(heuristic {plan.heuristic}, ball model {scenario.params.ball_model.kind}, "
+        f"expanded {plan.expanded}, {plan.plan_ms:.2f} ms)"
+    )
+    lines.append(f"kicker: teammate {plan.kicker} at ({kx:.2f}, {ky:.2f})")
+    lines.append("  #   from            to              length  dir[deg]  time[s]  notes")
+    for n, k in enumerate(plan.kicks, 1):
+        notes = []
+        if k.first:
+            notes.append("first (incl. approach)")
+        if k.intersects:
+            notes.append("crosses opponent zone")
+        if k.goal:
+            notes.append("GOAL")
+        lines.append(
+            f"  {n:<3} ({k.from_xy[0]:5.2f}, {k.from_xy[1]:5.2f})  ({k.to_xy[0]:5.2f}, {k.to_xy[1]:5.2f})"
+            f"  {k.length:6.3f}  {math.degrees(k.direction_rad):8.2f}  {k.time:7.3f}  {', '.join(notes)}"
+        )
+    return "\n".join(lines)
+
+
+class _PlannerCache:
+    """One Planner per (kick lengths, params, heuristic): a batch reuses them."""
+
+    def __init__(self, heuristic: str, ball_model: str | None) -> None:
+        self.heuristic = heuristic
+        self.ball_model = ball_model
+        self._cache: dict[Any, Planner] = {}
+
+    def scenario(self, scenario: Scenario) -> Scenario:
+        params = resolve_ball_model(self.ball_model, scenario.params)
+        return dataclasses.replace(scenario, params=params) if params is not scenario.params else scenario
+
+    def plan(self, scenario: Scenario) -> Plan:
+        key = (scenario.kick_lengths, scenario.params, scenario.field)
+        planner = self._cache.get(key)
+        if planner is None:
+            planner = Planner(scenario.kick_lengths, scenario.params, scenario.field, self.heuristic)
+            self._cache[key] = planner
+        return planner.plan(scenario.ball, scenario.teammates, scenario.opponents)
+
+
+def _run_batch(args: argparse.Namespace, cache: _PlannerCache) -> int:
+    if args.batch == "-":
+        stream = sys.stdin
+    else:
+        try:
+            stream = Path(args.batch).open()
+        except OSError as exc:
+            raise InvalidInput("--batch", f"cannot read {args.batch} ({exc.strerror})") from None
+    bad = 0
+    out = sys.stdout
+    with stream:
+        for lineno, line in enumerate(stream, 1):
+            if not line.strip():
+                continue
+            try:
+                scenario = cache.scenario(parse_scenario_json(line, source=f"line {lineno}"))
+                plan = cache.plan(scenario)
+            except KickplanError as exc:
+                bad += 1
+                if args.json:
+                    out.write(json.dumps({"status": "error", "error": f"line {lineno}: {exc}"}) + "\n")
+                else:
+                    out.write(f"line {lineno}: error: {exc}\n")
+                continue
+            if args.json:
+                out.write(json.dumps(plan.to_dict()) + "\n")
+            else:
+                status = f"cost {plan.cost:.3f} s, {len(plan.kicks)} kicks" if plan.ok else "no path"
+                out.write(f"line {lineno}: {status}\n")
+    out.flush()
+    if bad:
+        print(f"kickplan plan: {bad} bad line(s) in {args.batch}", file=sys.stderr)
+        return 2
+    return 0
+
+
+def run(args: argparse.Namespace) -> int:
+    cache = _PlannerCache(args.heuristic, args.ball_model)
+    if args.batch:
+        if args.scenario or args.example or args.plot:
+            raise InvalidInput("--batch", "takes no SCENARIO, --example or --plot")
+        return _run_batch(args, cache)
+    if args.example:
+        if args.scenario:
+            raise InvalidInput("scenario", "give a SCENARIO file or --example, not both")
+        path = data_path(EXAMPLE_SCENARIO)
+    elif args.scenario:
+        path = Path(args.scenario)
+    else:
+        raise InvalidInput("scenario", "give a SCENARIO file, --example or --batch FILE")
+    scenario = cache.scenario(load_scenario(path))
+    plan = cache.plan(scenario)
+    if args.json:
+        print(json.dumps(plan.to_dict()))
+    else:
+        print(format_plan(plan, scenario))
+    if args.plot:
+        # matplotlib is imported only when a picture is asked for.
+        from kickplan.plot import plot_plan
+
+        plot_plan(scenario, plan, args.plot)
+        if not args.json:
+            print(f"picture: {args.plot}")
+    return 0

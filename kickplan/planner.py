@@ -1,0 +1,238 @@
+"""The attack planner: A* over kicks (the paper's Alg. 1 costs, Alg. 2 heuristic).
+
+Call it from behaviour code with positions, no file I/O::
+
+    from kickplan import Planner
+    planner = Planner(kick_lengths=(4.0,))
+    plan = planner.plan(ball=(-3.0, 0.2), teammates=[(-3.2, 0.2), (0.0, 1.5)],
+                        opponents=[(0.5, 0.0), (4.3, 0.0)])
+    if plan.ok:
+        kick_direction_rad = plan.first_kick_direction_rad
+
+The default heuristic ``paper`` adds, after the first kick, the closest
+team-mate's approach time. It is **not admissible**: its path can cost more
+than the optimum (its reported costs are still exact). ``admissible`` (goal
+distance over the fastest ball speed) returns the optimum; ``zero`` is Dijkstra.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from kickplan.errors import InvalidInput
+from kickplan.field import DEFAULT_FIELD, Field
+from kickplan.grid import Grid
+from kickplan.params import PlannerParams
+from kickplan.plan import Kick, Plan
+from kickplan.rings import Ring, kick_rings
+from kickplan.scenario import Scenario, validate_kick_lengths
+from kickplan.search import HEURISTIC_CODES, astar, segment_point_distance
+
+__all__ = ["Planner", "plan_scenario", "plan_attack", "HEURISTICS"]
+
+HEURISTICS = tuple(HEURISTIC_CODES)
+
+PointLike = Sequence[float]
+
+
+def _as_xy(points: Sequence[PointLike], name: str) -> np.ndarray:
+    arr = np.asarray(points, dtype=np.float64).reshape(-1, 2) if len(points) else np.empty((0, 2))
+    if not np.all(np.isfinite(arr)):
+        raise InvalidInput(name, "coordinates must be finite")
+    return arr
+
+
+@dataclass(frozen=True)
+class Planner:
+    """A planner for one set of kick lengths and parameters; reuse it across calls.
+
+    Attributes:
+        kick_lengths: allowed kick lengths [m], each in [0.2, 9].
+        params: costs and ball model.
+        field: field geometry.
+        heuristic: ``paper`` (default, the paper's Alg. 2), ``admissible`` or ``zero``.
+    """
+
+    kick_lengths: tuple[float, ...] = (4.0,)
+    params: PlannerParams = field(default_factory=PlannerParams)
+    field: Field = DEFAULT_FIELD
+    heuristic: str = "paper"
+
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "kick_lengths", validate_kick_lengths(list(self.kick_lengths)))
+        if self.heuristic not in HEURISTIC_CODES:
+            raise InvalidInput(
+                "heuristic", f"unknown heuristic {self.heuristic!r}; choose {', '.join(HEURISTICS)}"
+            )
+        if self.params.post_clearance >= self.field.goal_half_width:
+            raise InvalidInput("params.post_clearance", "leaves no goal mouth between the posts")
+
+    @property
+    def grid(self) -> Grid:
+        return Grid(self.field, self.params.cell)
+
+    @property
+    def ring(self) -> Ring:
+        return kick_rings(self.kick_lengths, self.params.cell)
+
+    @property
+    def goal_half_y(self) -> float:
+        """|y| bound of the goal segment used by goal edges and the heuristic [m]."""
+        return self.field.goal_half_width - self.params.post_clearance
+
+    def plan(
+        self,
+        ball: PointLike,
+        teammates: Sequence[PointLike],
+        opponents: Sequence[PointLike] = (),
+    ) -> Plan:
+        """Plan from positions in the field frame [m]; the closest team-mate kicks first."""
+        bx, by = float(ball[0]), float(ball[1])
+        if not (math.isfinite(bx) and math.isfinite(by)):
+            raise InvalidInput("ball", "coordinates must be finite")
+        mates = _as_xy(teammates, "teammates")
+        if mates.shape[0] == 0:
+            raise InvalidInput("teammates", "at least one of our robots is needed to kick")
+        opps = _as_xy(opponents, "opponents")
+        p = self.params
+        grid = self.grid
+        ring = self.ring
+        si, sj = grid.snap(bx, by)
+        sx, sy = grid.centre(si, sj)
+        dists = np.hypot(mates[:, 0] - sx, mates[:, 1] - sy)
+        kicker = int(np.argmin(dists))  # first index wins a tie
+        approach0 = float(dists[kicker]) / p.robot_speed
+        model = p.ball_model
+        inv_vmax = 1.0 / model.max_speed(ring.longest)
+        kind, speed, decel, drag = model.kernel_args()
+        t0 = time.perf_counter()
+        found, _, expanded, states, offs = astar(
+            grid.nx,
+            grid.ny,
+            p.cell,
+            -self.field.half_length,
+            -self.field.half_width,
+            si,
+            sj,
+            ring.di,
+            ring.dj,
+            ring.length,
+            self.field.half_length,
+            self.goal_half_y,
+            np.ascontiguousarray(opps[:, 0]),
+            np.ascontiguousarray(opps[:, 1]),
+            p.opponent_radius,
+            np.ascontiguousarray(mates[:, 0]),
+            np.ascontiguousarray(mates[:, 1]),
+            p.robot_speed,
+            approach0,
+            p.intersect_factor,
+            HEURISTIC_CODES[self.heuristic],
+            inv_vmax,
+            kind,
+            speed,
+            decel,
+            drag,
+        )
+        plan_ms = (time.perf_counter() - t0) * 1e3
+        if not found:
+            return Plan("no_path", math.inf, (), int(expanded), plan_ms, kicker, self.heuristic)
+        kicks = self._kicks(states, offs, si, sj, approach0, opps)
+        cost = 0.0
+        for k in kicks:
+            cost += k.time
+        return Plan("ok", cost, kicks, int(expanded), plan_ms, kicker, self.heuristic)
+
+    def _kicks(
+        self,
+        states: np.ndarray,
+        offs: np.ndarray,
+        si: int,
+        sj: int,
+        approach0: float,
+        opps: np.ndarray,
+    ) -> tuple[Kick, ...]:
+        """Rebuild the kicks from the search's path, recomputing each time from SPEC formulas."""
+        grid = self.grid
+        ring = self.ring
+        p = self.params
+        model = p.ball_model
+        goal_x = self.field.half_length
+        ny = grid.ny
+        kicks = []
+        n = len(offs)
+        n_cells = grid.n_cells
+        for k in range(n):
+            s = int(states[k])
+            if s == 2 * n_cells:
+                ci, cj = si, sj
+            else:
+                c = s >> 1
+                ci, cj = divmod(c, ny)
+            o = int(offs[k])
+            ti, tj = ci + int(ring.di[o]), cj + int(ring.dj[o])
+            x0, y0 = grid.centre(ci, cj)
+            x1, y1 = grid.centre(ti, tj)
+            ell = float(ring.length[o])
+            is_goal = not grid.in_grid(ti, tj)
+            if is_goal:
+                t = (goal_x - x0) / (x1 - x0)
+                travelled = t * ell
+                end_x, end_y = x0 + t * (x1 - x0), y0 + t * (y1 - y0)
+            else:
+                travelled = ell
+                end_x, end_y = x1, y1
+            intersects = any(
+                segment_point_distance(x0, y0, end_x, end_y, ox, oy) <= p.opponent_radius
+                for ox, oy in opps
+            )
+            cost = model.travel_time(ell, travelled)
+            first = k == 0
+            if first:
+                if intersects:
+                    cost *= p.intersect_factor
+                cost += approach0
+            kicks.append(
+                Kick(
+                    from_xy=(x0, y0),
+                    to_xy=(x1, y1),
+                    length=ell,
+                    kick_length=float(ring.kick_length[o]),
+                    time=cost,
+                    first=first,
+                    intersects=bool(intersects),
+                    goal=is_goal,
+                    travelled=travelled,
+                )
+            )
+        return tuple(kicks)
+
+
+def plan_scenario(scenario: Scenario, heuristic: str = "paper") -> Plan:
+    """Plan a validated :class:`~kickplan.scenario.Scenario`."""
+    planner = Planner(scenario.kick_lengths, scenario.params, scenario.field, heuristic)
+    return planner.plan(scenario.ball, scenario.teammates, scenario.opponents)
+
+
+def plan_attack(
+    ball: PointLike,
+    teammates: Sequence[PointLike],
+    opponents: Sequence[PointLike] = (),
+    kick_lengths: Sequence[float] = (4.0,),
+    params: PlannerParams | None = None,
+    heuristic: str = "paper",
+) -> Plan:
+    """One-shot planning from positions [m] in the field frame (validates them like a scenario)."""
+    scenario = Scenario(
+        ball=(float(ball[0]), float(ball[1])),
+        teammates=tuple((float(p[0]), float(p[1])) for p in teammates),
+        opponents=tuple((float(p[0]), float(p[1])) for p in opponents),
+        kick_lengths=tuple(kick_lengths),
+        params=params or PlannerParams(),
+    )
+    return plan_scenario(scenario, heuristic)
