@@ -94,7 +94,7 @@ def launch_speed(kind: int, speed: float, decel: float, drag: float, length: flo
 
 @njit(cache=True)
 def distance_at(kind: int, speed: float, decel: float, drag: float, v0: float, t: float) -> float:
-    """Distance [m] covered ``t`` [s] after a launch at ``v0`` [m/s] (the ball stays at rest once stopped)."""
+    """Distance [m] covered ``t`` [s] after launch at ``v0`` [m/s]; the ball stays put once stopped."""
     if kind == MODEL_CONSTANT:
         return v0 * t
     if kind == MODEL_DECELERATION or drag <= 0.0:
@@ -117,7 +117,9 @@ def speed_at(kind: int, speed: float, decel: float, drag: float, v0: float, t: f
 
 
 @njit(cache=True)
-def travel_time(kind: int, speed: float, decel: float, drag: float, length: float, s: float) -> float:
+def travel_time(
+    kind: int, speed: float, decel: float, drag: float, length: float, s: float
+) -> float:
     """Time [s] for a kick along an edge of length ``length`` [m] to cover ``s`` <= length [m]."""
     if kind == MODEL_CONSTANT:
         return s / speed
@@ -195,8 +197,10 @@ class BallModel:
         return (self.code, float(self.ball_speed), float(self.deceleration), float(self.drag))
 
     def travel_time(self, length: float, s: float | None = None) -> float:
-        """Time [s] for a kick of edge length ``length`` [m] to cover ``s`` [m] (default: all of it)."""
-        return float(travel_time(*self.kernel_args(), float(length), float(length if s is None else s)))
+        """Time [s] for a kick of edge length ``length`` [m] to cover ``s`` [m] (default: all)."""
+        return float(
+            travel_time(*self.kernel_args(), float(length), float(length if s is None else s))
+        )
 
     def launch_speed(self, length: float) -> float:
         """Launch speed [m/s] of a kick of edge length ``length`` [m]."""
@@ -219,7 +223,7 @@ class BallModel:
 
 
 def ball_model_from_dict(d: Any, source: str = "dict") -> BallModel:
-    """Build a planner model from ``{"type": ..., ...}`` or a calibrate file holding ``"planner"``."""
+    """A planner model from ``{"type": ...}`` or a calibrate output holding ``"planner"``."""
     if not isinstance(d, dict):
         raise BallModelError("ball_model", f"{source}: expected a JSON object")
     if "planner" in d:  # a full `kickplan calibrate ball` output: use its planner model
@@ -257,5 +261,7 @@ def load_ball_model(path: str | Path) -> BallModel:
     try:
         d = json.loads(text)
     except json.JSONDecodeError as exc:
-        raise BallModelError("ball_model", f"{p} is not JSON ({exc.msg}, line {exc.lineno})") from None
+        raise BallModelError(
+            "ball_model", f"{p} is not JSON ({exc.msg}, line {exc.lineno})"
+        ) from None
     return ball_model_from_dict(d, source=str(p))

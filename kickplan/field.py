@@ -43,7 +43,9 @@ class Field:
         ):
             value = getattr(self, name)
             if not (math.isfinite(value) and value > 0):
-                raise InvalidInput(f"field.{name}", f"must be a positive finite length, got {value!r}")
+                raise InvalidInput(
+                    f"field.{name}", f"must be a positive finite length, got {value!r}"
+                )
         if self.border_strip < 0 or not math.isfinite(self.border_strip):
             raise InvalidInput("field.border_strip", f"must be >= 0, got {self.border_strip!r}")
         if self.goal_width >= self.width:

@@ -66,7 +66,9 @@ class PlannerParams:
                 raise InvalidInput(f"params.{name}", f"must be {bound}, got {value!r}")
         if self.ball_model.kind == "constant" and self.ball_model.ball_speed != self.ball_speed:
             # Keep one truth for the constant model's speed.
-            object.__setattr__(self, "ball_model", replace(self.ball_model, ball_speed=self.ball_speed))
+            object.__setattr__(
+                self, "ball_model", replace(self.ball_model, ball_speed=self.ball_speed)
+            )
 
     @classmethod
     def from_dict(cls, d: Any, field_prefix: str = "params") -> PlannerParams:
@@ -82,7 +84,13 @@ class PlannerParams:
                 f"unknown parameter; valid keys are {', '.join(PARAM_KEYS)}",
             )
         kwargs: dict[str, Any] = {}
-        for key in ("ball_speed", "robot_speed", "opponent_radius", "intersect_factor", "post_clearance"):
+        for key in (
+            "ball_speed",
+            "robot_speed",
+            "opponent_radius",
+            "intersect_factor",
+            "post_clearance",
+        ):
             if key in d:
                 value = d[key]
                 if isinstance(value, bool) or not isinstance(value, int | float):
@@ -96,10 +104,14 @@ class PlannerParams:
                 " (fitted models load with --ball-model FILE)",
             )
         decel = d.get("deceleration", 0.5)
-        if isinstance(decel, bool) or not isinstance(decel, int | float) or not (
-            math.isfinite(decel) and decel > 0
+        if (
+            isinstance(decel, bool)
+            or not isinstance(decel, int | float)
+            or not (math.isfinite(decel) and decel > 0)
         ):
-            raise InvalidInput(f"{field_prefix}.deceleration", f"must be a number > 0, got {decel!r}")
+            raise InvalidInput(
+                f"{field_prefix}.deceleration", f"must be a number > 0, got {decel!r}"
+            )
         speed = kwargs.get("ball_speed", 1.0)
         if not (math.isfinite(speed) and speed > 0):
             raise InvalidInput(f"{field_prefix}.ball_speed", f"must be > 0, got {speed!r}")

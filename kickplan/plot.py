@@ -39,9 +39,16 @@ def draw_field(ax: Any, field: Field, border: bool = True) -> None:
     """Turf, lines, centre circle, goal and penalty areas and the goals on ``ax``."""
     hl, hw = field.half_length, field.half_width
     b = field.border_strip if border else 0.2
-    ax.add_patch(Rectangle((-hl - b, -hw - b), 2 * (hl + b), 2 * (hw + b), color=COLOURS["turf"], zorder=0))
+    ax.add_patch(
+        Rectangle((-hl - b, -hw - b), 2 * (hl + b), 2 * (hw + b), color=COLOURS["turf"], zorder=0)
+    )
     lw = 1.5
-    style = {"fill": False, "edgecolor": COLOURS["line"], "linewidth": lw, "zorder": 1}
+    style: dict[str, Any] = {
+        "fill": False,
+        "edgecolor": COLOURS["line"],
+        "linewidth": lw,
+        "zorder": 1,
+    }
     ax.add_patch(Rectangle((-hl, -hw), field.length, field.width, **style))
     ax.plot([0, 0], [-hw, hw], color=COLOURS["line"], lw=lw, zorder=1)
     ax.add_patch(Circle((0, 0), field.centre_circle_diameter / 2, **style))
@@ -53,7 +60,9 @@ def draw_field(ax: Any, field: Field, border: bool = True) -> None:
         ):
             x0 = x_line if sign < 0 else x_line - depth
             ax.add_patch(Rectangle((x0, -width / 2), depth, width, **style))
-        ax.plot(sign * (hl - field.penalty_mark_distance), 0, "+", color=COLOURS["line"], ms=6, zorder=1)
+        ax.plot(
+            sign * (hl - field.penalty_mark_distance), 0, "+", color=COLOURS["line"], ms=6, zorder=1
+        )
         x0 = x_line if sign > 0 else x_line - field.goal_depth
         ax.add_patch(
             Rectangle(
@@ -86,19 +95,40 @@ def draw_robots(
 ) -> None:
     """Our robots (blue), opponents (red) with their zones, and the ball."""
     for k, (x, y) in enumerate(teammates):
-        ax.add_patch(Circle((x, y), 0.12, color=COLOURS["ours"], zorder=4, label="ours" if k == 0 else None))
+        ax.add_patch(
+            Circle((x, y), 0.12, color=COLOURS["ours"], zorder=4, label="ours" if k == 0 else None)
+        )
         ax.annotate(str(k), (x, y), color="white", ha="center", va="center", fontsize=7, zorder=5)
     for k, (x, y) in enumerate(opponents):
         ax.add_patch(
-            Circle((x, y), opponent_radius, facecolor=COLOURS["zone"], edgecolor=COLOURS["theirs"],
-                   alpha=0.45, linestyle="--", zorder=2)
+            Circle(
+                (x, y),
+                opponent_radius,
+                facecolor=COLOURS["zone"],
+                edgecolor=COLOURS["theirs"],
+                alpha=0.45,
+                linestyle="--",
+                zorder=2,
+            )
         )
         ax.add_patch(
-            Circle((x, y), 0.12, color=COLOURS["theirs"], zorder=4, label="opponents" if k == 0 else None)
+            Circle(
+                (x, y),
+                0.12,
+                color=COLOURS["theirs"],
+                zorder=4,
+                label="opponents" if k == 0 else None,
+            )
         )
     ax.add_patch(
-        Circle((ball[0], ball[1]), ball_diameter / 2, facecolor=COLOURS["ball"], edgecolor="black",
-               zorder=6, label="ball")
+        Circle(
+            (ball[0], ball[1]),
+            ball_diameter / 2,
+            facecolor=COLOURS["ball"],
+            edgecolor="black",
+            zorder=6,
+            label="ball",
+        )
     )
 
 
@@ -114,12 +144,24 @@ def draw_plan(ax: Any, plan: Plan, colour: str = COLOURS["kick"], label: str = "
             "",
             xy=(x1, y1),
             xytext=(x0, y0),
-            arrowprops={"arrowstyle": "-|>", "color": colour, "lw": 2.2, "shrinkA": 0, "shrinkB": 0},
+            arrowprops={
+                "arrowstyle": "-|>",
+                "color": colour,
+                "lw": 2.2,
+                "shrinkA": 0,
+                "shrinkB": 0,
+            },
             zorder=7,
         )
         ax.annotate(
-            str(n), ((x0 + x1) / 2, (y0 + y1) / 2), color="black", fontsize=8, ha="center", va="center",
-            bbox={"boxstyle": "circle,pad=0.15", "fc": colour, "ec": "none"}, zorder=8,
+            str(n),
+            ((x0 + x1) / 2, (y0 + y1) / 2),
+            color="black",
+            fontsize=8,
+            ha="center",
+            va="center",
+            bbox={"boxstyle": "circle,pad=0.15", "fc": colour, "ec": "none"},
+            zorder=8,
         )
     ax.plot([], [], color=colour, lw=2.2, label=label)
 
@@ -136,7 +178,16 @@ def draw_ring(ax: Any, scenario: Scenario) -> None:
             x, y = grid.centre(ti, tj)
             xs.append(x)
             ys.append(y)
-    ax.scatter(xs, ys, s=4, c=COLOURS["ring"], edgecolors="#555555", linewidths=0.3, zorder=3, label="first-kick ring")
+    ax.scatter(
+        xs,
+        ys,
+        s=4,
+        c=COLOURS["ring"],
+        edgecolors="#555555",
+        linewidths=0.3,
+        zorder=3,
+        label="first-kick ring",
+    )
 
 
 def plot_plan(scenario: Scenario, plan: Plan, out: str | Path, title: str | None = None) -> Path:
@@ -144,7 +195,9 @@ def plot_plan(scenario: Scenario, plan: Plan, out: str | Path, title: str | None
     fig, ax = plt.subplots(figsize=(10, 7))
     draw_field(ax, scenario.field)
     draw_ring(ax, scenario)
-    draw_robots(ax, scenario.ball, scenario.teammates, scenario.opponents, scenario.params.opponent_radius)
+    draw_robots(
+        ax, scenario.ball, scenario.teammates, scenario.opponents, scenario.params.opponent_radius
+    )
     if plan.ok:
         draw_plan(ax, plan)
     if title is None:

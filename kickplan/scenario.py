@@ -184,15 +184,21 @@ def parse_scenario(d: Any, field_geometry: Field = DEFAULT_FIELD) -> Scenario:
         raise InvalidScenario(exc.field, exc.reason) from None
     gk = d.get("opponent_goalkeeper")
     if gk is not None and (isinstance(gk, bool) or not isinstance(gk, int)):
-        raise InvalidScenario("opponent_goalkeeper", f"must be an integer index or null, got {gk!r}")
+        raise InvalidScenario(
+            "opponent_goalkeeper", f"must be an integer index or null, got {gk!r}"
+        )
     return Scenario(
         ball=ball,
         teammates=teammates,
         opponents=opponents,
         kick_lengths=kick_lengths,
         params=params,
-        teammate_headings=_headings(d.get("teammate_headings"), "teammate_headings", len(teammates)),
-        opponent_headings=_headings(d.get("opponent_headings"), "opponent_headings", len(opponents)),
+        teammate_headings=_headings(
+            d.get("teammate_headings"), "teammate_headings", len(teammates)
+        ),
+        opponent_headings=_headings(
+            d.get("opponent_headings"), "opponent_headings", len(opponents)
+        ),
         opponent_goalkeeper=gk,
         field=field_geometry,
     )

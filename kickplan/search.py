@@ -175,7 +175,9 @@ def astar(
     # Travel time of a full ordinary edge depends on the offset only.
     off_time = np.empty(n_off)
     for o in range(n_off):
-        off_time[o] = travel_time(model_kind, model_speed, model_decel, model_drag, off_len[o], off_len[o])
+        off_time[o] = travel_time(
+            model_kind, model_speed, model_decel, model_drag, off_len[o], off_len[o]
+        )
 
     cap = 4096
     hf = np.empty(cap, np.float64)

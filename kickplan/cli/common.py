@@ -14,7 +14,7 @@ __all__ = ["add_ball_model_option", "resolve_ball_model", "parse_float_list", "s
 
 
 def add_ball_model_option(parser: argparse.ArgumentParser) -> None:
-    """``--ball-model constant|deceleration|FILE`` (a FILE as ``kickplan calibrate ball`` writes)."""
+    """``--ball-model constant|deceleration|FILE`` (FILE as ``kickplan calibrate ball`` writes)."""
     parser.add_argument(
         "--ball-model",
         metavar="MODEL",

@@ -53,7 +53,7 @@ def build_parser() -> argparse.ArgumentParser:
     )
     sub = parser.add_subparsers(dest="command", metavar="COMMAND")
     sub.required = True
-    for name, module in SUBCOMMANDS:
+    for _name, module in SUBCOMMANDS:
         if _available(module):
             importlib.import_module(module).add_parser(sub)
     calibrate_modules = [(n, m) for n, m in CALIBRATE_SUBCOMMANDS if _available(m)]
@@ -61,7 +61,7 @@ def build_parser() -> argparse.ArgumentParser:
         cal = sub.add_parser(
             "calibrate",
             help="measure the ball model or the kick table in physics",
-            description="Measure in MuJoCo physics: `ball` fits ball models, `kick` the kick table.",
+            description="Measure in MuJoCo physics: `ball` fits ball models, `kick` the kick table",
         )
         cal_sub = cal.add_subparsers(dest="calibrate_command", metavar="WHAT")
         cal_sub.required = True

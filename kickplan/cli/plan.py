@@ -8,7 +8,7 @@ import json
 import math
 import sys
 from pathlib import Path
-from typing import Any
+from typing import Any, TextIO
 
 from kickplan.cli.common import add_ball_model_option, resolve_ball_model
 from kickplan.data import EXAMPLE_SCENARIO, data_path
@@ -41,12 +41,16 @@ def add_parser(subparsers: Any) -> argparse.ArgumentParser:
     )
     p.add_argument("scenario", nargs="?", help="scenario JSON file (SPEC section 4)")
     p.add_argument("--example", action="store_true", help="plan the bundled example scenario")
-    p.add_argument("--heuristic", choices=HEURISTICS, default="paper", help="A* heuristic (default: paper)")
+    p.add_argument(
+        "--heuristic", choices=HEURISTICS, default="paper", help="A* heuristic (default: paper)"
+    )
     p.add_argument("--json", action="store_true", help="print one JSON object per plan")
     p.add_argument(
         "--batch", metavar="FILE.jsonl", help="plan one scenario per line ('-' for stdin)"
     )
-    p.add_argument("--plot", metavar="OUT.png", help="draw the field, robots and plan (one scenario)")
+    p.add_argument(
+        "--plot", metavar="OUT.png", help="draw the field, robots and plan (one scenario)"
+    )
     add_ball_model_option(p)
     p.set_defaults(func=run)
     return p
@@ -56,7 +60,9 @@ def format_plan(plan: Plan, scenario: Scenario) -> str:
     """Human-readable plan."""
     lines = []
     if not plan.ok:
-        lines.append(f"no path to the goal (expanded {plan.expanded} states, {plan.plan_ms:.2f} ms)")
+        lines.append(
+            f"no path to the goal (expanded {plan.expanded} states, {plan.plan_ms:.2f} ms)"
+        )
         return "\n".join(lines)
     kx, ky = scenario.teammates[plan.kicker]
     lines.append(
@@ -75,8 +81,10 @@ def format_plan(plan: Plan, scenario: Scenario) -> str:
         if k.goal:
             notes.append("GOAL")
         lines.append(
-            f"  {n:<3} ({k.from_xy[0]:5.2f}, {k.from_xy[1]:5.2f})  ({k.to_xy[0]:5.2f}, {k.to_xy[1]:5.2f})"
-            f"  {k.length:6.3f}  {math.degrees(k.direction_rad):8.2f}  {k.time:7.3f}  {', '.join(notes)}"
+            f"  {n:<3} ({k.from_xy[0]:5.2f}, {k.from_xy[1]:5.2f})"
+            f"  ({k.to_xy[0]:5.2f}, {k.to_xy[1]:5.2f})"
+            f"  {k.length:6.3f}  {math.degrees(k.direction_rad):8.2f}  {k.time:7.3f}"
+            f"  {', '.join(notes)}"
         )
     return "\n".join(lines)
 
@@ -91,28 +99,36 @@ class _PlannerCache:
 
     def scenario(self, scenario: Scenario) -> Scenario:
         params = resolve_ball_model(self.ball_model, scenario.params)
-        return dataclasses.replace(scenario, params=params) if params is not scenario.params else scenario
+        return (
+            dataclasses.replace(scenario, params=params)
+            if params is not scenario.params
+            else scenario
+        )
 
     def plan(self, scenario: Scenario) -> Plan:
         key = (scenario.kick_lengths, scenario.params, scenario.field)
         planner = self._cache.get(key)
         if planner is None:
-            planner = Planner(scenario.kick_lengths, scenario.params, scenario.field, self.heuristic)
+            planner = Planner(
+                scenario.kick_lengths, scenario.params, scenario.field, self.heuristic
+            )
             self._cache[key] = planner
         return planner.plan(scenario.ball, scenario.teammates, scenario.opponents)
 
 
+def _open_batch(name: str) -> TextIO:
+    if name == "-":
+        return sys.stdin
+    try:
+        return Path(name).open()  # noqa: SIM115 - closed by the caller's `with`
+    except OSError as exc:
+        raise InvalidInput("--batch", f"cannot read {name} ({exc.strerror})") from None
+
+
 def _run_batch(args: argparse.Namespace, cache: _PlannerCache) -> int:
-    if args.batch == "-":
-        stream = sys.stdin
-    else:
-        try:
-            stream = Path(args.batch).open()
-        except OSError as exc:
-            raise InvalidInput("--batch", f"cannot read {args.batch} ({exc.strerror})") from None
     bad = 0
     out = sys.stdout
-    with stream:
+    with _open_batch(args.batch) as stream:
         for lineno, line in enumerate(stream, 1):
             if not line.strip():
                 continue
@@ -122,14 +138,18 @@ def _run_batch(args: argparse.Namespace, cache: _PlannerCache) -> int:
             except KickplanError as exc:
                 bad += 1
                 if args.json:
-                    out.write(json.dumps({"status": "error", "error": f"line {lineno}: {exc}"}) + "\n")
+                    out.write(
+                        json.dumps({"status": "error", "error": f"line {lineno}: {exc}"}) + "\n"
+                    )
                 else:
                     out.write(f"line {lineno}: error: {exc}\n")
                 continue
             if args.json:
                 out.write(json.dumps(plan.to_dict()) + "\n")
             else:
-                status = f"cost {plan.cost:.3f} s, {len(plan.kicks)} kicks" if plan.ok else "no path"
+                status = (
+                    f"cost {plan.cost:.3f} s, {len(plan.kicks)} kicks" if plan.ok else "no path"
+                )
                 out.write(f"line {lineno}: {status}\n")
     out.flush()
     if bad:
