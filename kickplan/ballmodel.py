@@ -94,7 +94,7 @@ def launch_speed(kind: int, speed: float, decel: float, drag: float, length: flo
 
 @njit(cache=True)
 def distance_at(kind: int, speed: float, decel: float, drag: float, v0: float, t: float) -> float:
-    """Distance [m] covered ``t`` [s] after launch at ``v0`` [m/s]; the ball stays put once stopped."""
+    """Distance [m] covered ``t`` [s] after launch at ``v0`` [m/s]; zero speed once stopped."""
     if kind == MODEL_CONSTANT:
         return v0 * t
     if kind == MODEL_DECELERATION or drag <= 0.0:

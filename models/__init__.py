@@ -14,5 +14,5 @@ __all__ = ["model_path"]
 
 
 def model_path(*parts: str) -> Path:
-    """Absolute path of a file shipped under ``models/``, e.g. ``model_path("kidsize", "robot.xml")``."""
+    """Absolute path of a file under ``models/``: ``model_path("kidsize", "robot.xml")``."""
     return Path(str(files(__name__).joinpath(*parts)))
