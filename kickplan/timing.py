@@ -418,6 +418,7 @@ class Walker:
         x, y: position [m] at the kick's contact.
         speed: walking speed [m/s].
         line_x: for a goalkeeper, the x [m] of the line it moves along (y only); else None.
+        line_half_width: the goalkeeper's |y| bound on its line [m] (None: unbounded).
     """
 
     name: str
@@ -426,6 +427,7 @@ class Walker:
     y: float
     speed: float
     line_x: float | None = None
+    line_half_width: float | None = None
 
 
 @dataclass(frozen=True)
@@ -493,52 +495,78 @@ def _walker_gap(w: Walker, bx: np.ndarray, by: np.ndarray, t: np.ndarray) -> np.
     return np.hypot(bx - w.line_x, dy)
 
 
+def _rest_arrival(w: Walker, ex: float, ey: float, reach: float) -> float:
+    """Time [s] walker ``w`` needs to come within ``reach`` of a ball lying at (ex, ey)."""
+    if w.speed <= 0:
+        return math.inf
+    if w.line_x is None:
+        return max(math.hypot(ex - w.x, ey - w.y) - reach, 0.0) / w.speed
+    dx = abs(ex - w.line_x)
+    if dx > reach:
+        return math.inf
+    half = math.sqrt(max(reach * reach - dx * dx, 0.0))
+    lo, hi = ey - half, ey + half
+    if w.line_half_width is not None:
+        lo, hi = max(lo, -w.line_half_width), min(hi, w.line_half_width)
+        if lo > hi:
+            return math.inf
+    return max(lo - w.y, w.y - hi, 0.0) / w.speed
+
+
 def first_to_reach(
     path: BallPath,
     stop_time: float,
     walkers: Sequence[Walker],
     *,
+    rule: str = "rest",
     reach_radius: float = 0.2,
     dt: float = 0.01,
     goal_x: float | None = 4.5,
     goal_half_width: float = 1.3,
     horizon: float = 600.0,
 ) -> Reach:
-    """Who the 2D rule says reaches the ball first (within ``reach_radius`` [m]).
+    """Who the 2D rules say reaches the ball first (within ``reach_radius`` [m]).
 
-    The ball moves along ``path`` until ``stop_time`` [s] and then lies still;
-    each walker goes straight for it at its speed (a goalkeeper along its line).
-    A ball that crosses x = ``goal_x`` within the posts first gives ``event="goal"``.
-    Ties go to the first walker in ``walkers``.
+    The ball moves along ``path`` until ``stop_time`` [s] and then lies still. A
+    ball whose centre crosses x = ``goal_x`` with |y| <= ``goal_half_width``
+    before anyone reaches it gives ``event="goal"``.
+
+    ``rule="rest"`` is the 2D simulator's (:mod:`kickplan.game.simulator`): every
+    robot walks straight to the rest point (a goalkeeper along its line) and the
+    first to come within reach of the resting ball gets it; robots already there
+    when the ball stops tie, and a tie goes to our team (an opponent must be
+    strictly first), then to the first in ``walkers``.
+
+    ``rule="rolling"`` also lets a robot take the ball while it rolls: the first
+    time the ball comes within reach of the disc (segment, for a goalkeeper) the
+    robot can have walked to.
     """
+    if rule not in ("rest", "rolling"):
+        raise InvalidInput("rule", f"unknown rule {rule!r}; choose rest, rolling")
     n = max(2, int(math.ceil(stop_time / dt)) + 1)
     t = np.linspace(0.0, stop_time, n) if stop_time > 0 else np.zeros(2)
     bx, by = path(t)
-    best: Reach = Reach("none", None, None, math.inf)
     goal_t = math.inf
     if goal_x is not None:
         inside = (bx >= goal_x) & (np.abs(by) <= goal_half_width)
         if np.any(inside):
             goal_t = float(t[int(np.argmax(inside))])
+    ex, ey = float(bx[-1]), float(by[-1])
+    best: Reach = Reach("none", None, None, math.inf)
+    best_key = (math.inf, 1)
     for w in walkers:
-        gap = _walker_gap(w, bx, by, t)
-        hit = np.nonzero(gap <= reach_radius)[0]
-        if len(hit):
-            tw = float(t[hit[0]])
-        else:
-            # The ball lies still at its rest point: closed form for the walker to get there.
-            ex, ey = float(bx[-1]), float(by[-1])
-            if w.line_x is None:
-                d = math.hypot(ex - w.x, ey - w.y) - reach_radius
-            else:
-                if abs(ex - w.line_x) > reach_radius:
-                    continue
-                d = abs(ey - w.y) - math.sqrt(reach_radius**2 - (ex - w.line_x) ** 2)
-            tw = max(stop_time, d / w.speed) if w.speed > 0 else math.inf
-            if tw > horizon:
-                continue
-        if tw < best.time:
-            best = Reach("reach", w.name, w.team, tw)
-    if goal_t <= best.time and math.isfinite(goal_t):
+        tw = math.inf
+        if rule == "rolling":
+            hit = np.nonzero(_walker_gap(w, bx, by, t) <= reach_radius)[0]
+            if len(hit):
+                tw = float(t[hit[0]])
+        if not math.isfinite(tw):
+            tw = max(stop_time, _rest_arrival(w, ex, ey, reach_radius))
+        if tw > horizon:
+            continue
+        key = (tw, 0 if w.team == "ours" else 1)
+        if key < best_key:
+            best, best_key = Reach("reach", w.name, w.team, tw), key
+    if math.isfinite(goal_t) and goal_t <= best.time:
         return Reach("goal", None, None, goal_t)
     return best

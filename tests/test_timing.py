@@ -152,7 +152,7 @@ def test_first_to_reach_on_model_and_physics_paths():
     assert t_stop == pytest.approx(4.0)
     near = Walker("theirs_0", "theirs", 2.0, 1.0, 0.25)  # the ball passes 1 m away at t = 2 s
     far = Walker("ours_1", "ours", 4.5, 0.0, 0.25)  # waits at the rest point
-    r = first_to_reach(path, t_stop, [near, far])
+    r = first_to_reach(path, t_stop, [near, far], rule="rolling")
     # ours_1 reaches the ball when it is 0.2 + 0.25 t ahead: 4.5 - t <= 0.2 + 0.25 t -> t = 3.44 s;
     # theirs_0 needs 0.5 - 0.25 t <= 0.2 -> t = 1.2 s, while the ball is at 1.2 m (1.1 m away): no.
     assert r.event == "reach" and r.name == "ours_1"
@@ -161,7 +161,7 @@ def test_first_to_reach_on_model_and_physics_paths():
     dec = BallModel("deceleration", deceleration=0.5)
     path2, t2 = model_ball_path((0.0, 0.0), 0.0, dec, 2.0)
     assert t2 == pytest.approx(math.sqrt(2 * 2.0 / 0.5))
-    r2 = first_to_reach(path2, t2, [near, far])
+    r2 = first_to_reach(path2, t2, [near, far], rule="rolling")
     assert r2.name == "theirs_0"
     # A physics trajectory works the same way.
     traj = decelerating_roll(direction=0.0)
@@ -177,5 +177,47 @@ def test_goal_and_goalkeeper():
     r = first_to_reach(path, t_stop, [keeper_far])
     assert r.event == "goal" and r.time == pytest.approx(1.5, abs=0.02)
     keeper_near = Walker("theirs_3", "theirs", 4.4, 0.3, 0.25, line_x=4.4)
-    r = first_to_reach(path, t_stop, [keeper_near])
+    assert first_to_reach(path, t_stop, [keeper_near]).event == "goal"  # rest rule: too late
+    r = first_to_reach(path, t_stop, [keeper_near], rule="rolling")
     assert r.event == "reach" and r.name == "theirs_3"
+
+
+def test_rest_rule_matches_the_2d_simulator():
+    """Arrival at the rest point; robots already there tie and a tie goes to our team."""
+    const = BallModel("constant", ball_speed=1.0)
+    path, t_stop = model_ball_path((0.0, 0.0), 0.0, const, 4.0)
+    ours = Walker("ours_1", "ours", 4.0, 1.0, 0.25)  # 0.8 m to walk: 3.2 s < 4 s roll
+    theirs = Walker("theirs_0", "theirs", 4.0, -0.5, 0.25)  # there even sooner
+    r = first_to_reach(path, t_stop, [theirs, ours])
+    assert r.name == "ours_1" and r.time == pytest.approx(4.0)
+    late = Walker("ours_1", "ours", 4.0, 2.0, 0.25)  # 1.8 m: 7.2 s
+    r = first_to_reach(path, t_stop, [late, theirs])
+    assert r.name == "theirs_0" and r.time == pytest.approx(4.0)
+    # Against the simulator itself, on layouts with our kick as planned.
+    game = pytest.importorskip("kickplan.game.simulator")
+    from kickplan.game.config import GameConfig
+    from kickplan.game.layouts import make_layout
+
+    compared = 0
+    for k in range(20):
+        layout = make_layout("random", k, seed=3)
+        g = game.Game(GameConfig(pass_through_probability=1.0), layout, np.random.default_rng(0))
+        st = g.observe()
+        direction, length = 0.7 * k, 3.0
+        walkers = [
+            Walker(f"ours_{i}", "ours", float(p[0]), float(p[1]), 0.25)
+            for i, p in enumerate(st.teammates)
+        ]
+        gk_x = GameConfig().goalkeeper_x
+        for j, p in enumerate(st.opponents):
+            line = gk_x if j == st.goalkeeper else None
+            walkers.append(
+                Walker(f"theirs_{j}", "theirs", float(p[0]), float(p[1]), 0.25, line, 1.3)
+            )
+        path, t_stop = model_ball_path(st.ball, direction, const, length)
+        pred = first_to_reach(path, t_stop, walkers, goal_x=None)
+        out = g.kick(direction, length)
+        if out.cause in ("rest", "reached"):
+            assert (pred.team == "theirs") == (out.event == "interception"), k
+            compared += 1
+    assert compared >= 10
