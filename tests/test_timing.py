@@ -199,7 +199,7 @@ def test_rest_rule_matches_the_2d_simulator():
     from kickplan.game.layouts import make_layout
 
     compared = 0
-    for k in range(20):
+    for k in range(40):
         layout = make_layout("random", k, seed=3)
         g = game.Game(GameConfig(pass_through_probability=1.0), layout, np.random.default_rng(0))
         st = g.observe()
@@ -220,4 +220,4 @@ def test_rest_rule_matches_the_2d_simulator():
         if out.cause in ("rest", "reached"):
             assert (pred.team == "theirs") == (out.event == "interception"), k
             compared += 1
-    assert compared >= 10
+    assert compared >= 12
