@@ -1,1 +1,24 @@
-"""Walk-and-kick controllers built on placo (no physics imports)."""
+"""Motion controllers for the kid-size humanoid: walk, kick and game behaviours.
+
+Every controller receives an :class:`Observation` (measured joints and trunk
+pose in the field frame) and returns the 20 actuator position targets [rad].
+This package uses placo and numpy, never MuJoCo or ``sim_mujoco``.
+"""
+
+from __future__ import annotations
+
+from .errors import ControllerError, KickLengthOutOfRange, KickTableError, WalkPlanningError
+from .observation import Observation, Pose2D, wrap_angle
+from .walk import WalkConfig, WalkController
+
+__all__ = [
+    "ControllerError",
+    "KickLengthOutOfRange",
+    "KickTableError",
+    "WalkPlanningError",
+    "Observation",
+    "Pose2D",
+    "wrap_angle",
+    "WalkConfig",
+    "WalkController",
+]

@@ -1,0 +1,42 @@
+"""placo's model of the kid-size robot, and the conversions between it and MuJoCo targets."""
+
+from __future__ import annotations
+
+import numpy as np
+import placo
+from kickplan_models import kidsize
+from kickplan_models.kidsize import constants as robot
+
+__all__ = ["load_robot", "joint_vector", "set_joints", "gravity_feedforward", "KP", "DAMPING"]
+
+#: Position gain of each actuator [N·m/rad], in actuator order.
+KP = np.array([robot.JOINT_SERVO[n].kp for n in robot.JOINT_NAMES])
+#: Viscous joint damping of each servo [N·m·s/rad], in actuator order.
+DAMPING = np.array([robot.JOINT_SERVO[n].damping for n in robot.JOINT_NAMES])
+
+
+def load_robot() -> placo.HumanoidRobot:
+    """A fresh placo model of the robot, built from the shipped URDF."""
+    return placo.HumanoidRobot(str(kidsize.urdf_path()))
+
+
+def joint_vector(model: placo.RobotWrapper) -> np.ndarray:
+    """The model's joint angles [rad] in actuator order."""
+    return np.array([model.get_joint(n) for n in robot.JOINT_NAMES])
+
+
+def set_joints(model: placo.RobotWrapper, q: np.ndarray) -> None:
+    """Set the model's joint angles [rad] from a vector in actuator order (no kinematics update)."""
+    for name, angle in zip(robot.JOINT_NAMES, q):
+        model.set_joint(name, float(angle))
+
+
+def gravity_feedforward(model: placo.RobotWrapper, support_frame: str) -> np.ndarray:
+    """Target offsets [rad] that let position servos hold the model's pose against gravity.
+
+    A position servo only pushes in proportion to its error, so under load it
+    sags by torque / kp; aiming ahead by that much cancels the static part. The
+    torques are pinocchio's, with ``support_frame`` fixed to the ground.
+    """
+    torques = model.static_gravity_compensation_torques_dict(support_frame)
+    return np.array([torques[n] for n in robot.JOINT_NAMES]) / KP

@@ -1,0 +1,354 @@
+"""Closed-loop walk: placo's walk pattern generator and IK driving position servos.
+
+The controller keeps placo's kinematic model in its own "world" frame and an
+estimate of where that frame lies on the field. Each time it plans or replans
+it measures the support foot (measured trunk pose plus measured joint angles
+through the same kinematic model) and moves the estimate so that placo's foot
+coincides with the measured one; the goal, given in the field frame, is then
+mapped into placo's world with the corrected estimate. Slip and servo lag
+therefore shift the remaining footsteps instead of accumulating.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+import placo
+from kickplan_models.kidsize import constants as robot
+
+from .errors import WalkPlanningError
+from .observation import Observation, Pose2D
+from .placo_model import DAMPING, KP, gravity_feedforward, joint_vector, load_robot, set_joints
+
+__all__ = ["WalkConfig", "WalkController", "feet_center", "measured_model"]
+
+_LEFT = placo.HumanoidRobot_Side.left
+_RIGHT = placo.HumanoidRobot_Side.right
+_INDEX = {n: i for i, n in enumerate(robot.JOINT_NAMES)}
+_LEFT_ANKLE = (
+    _INDEX[robot.joint("left", "ankle_pitch")],
+    _INDEX[robot.joint("left", "ankle_roll")],
+)
+_RIGHT_ANKLE = (
+    _INDEX[robot.joint("right", "ankle_pitch")],
+    _INDEX[robot.joint("right", "ankle_roll")],
+)
+
+
+@dataclass(frozen=True)
+class WalkConfig:
+    """Gait and controller settings (SI units).
+
+    Attributes:
+        control_dt: control period [s] (``step`` is called at this rate).
+        single_support_duration: one step [s].
+        single_support_timesteps: planning samples per step.
+        startend_double_support_ratio: start/end double support, as a fraction of a step.
+        com_height: CoM height while walking [m].
+        foot_height: swing foot apex [m].
+        trunk_pitch: forward lean of the trunk [rad].
+        feet_spacing: lateral distance between the foot frames [m].
+        max_step_forward, max_step_backward, max_step_lateral: step limits [m].
+        max_step_turn: yaw change per step [rad].
+        zmp_margin: ZMP margin inside the support polygon [m].
+        position_tolerance, heading_tolerance: how close [m], [rad] the measured
+            feet centre must be to the target to count as arrived; farther, a
+            finished walk is followed by a corrective one.
+        replan_threshold: move of the goal in placo's world [m] (and /0.1 m in
+            rad) above which a walk in progress is replanned.
+        gravity_compensation: aim the servos ahead by the static sag torque/kp.
+        velocity_compensation: aim them ahead by damping·speed/kp, the lag that
+            the back-EMF damping causes at the planned joint speed.
+        ankle_feedback: gain [rad/rad] from the trunk's roll/pitch error to the
+            support ankle (the swing ankle cancels the error fully, so the foot
+            lands flat).
+        ankle_damping: gain [rad/(rad/s)] from the trunk's angular velocity.
+        ramp_duration: time [s] to blend from the measured joints to the walk pose on reset.
+        arm_pose: joint angles [rad] held by the arms and head.
+    """
+
+    control_dt: float = 0.01
+    single_support_duration: float = 0.30
+    single_support_timesteps: int = 10
+    startend_double_support_ratio: float = 1.5
+    com_height: float = 0.30
+    foot_height: float = 0.025
+    trunk_pitch: float = 0.08
+    feet_spacing: float = 0.14
+    max_step_forward: float = 0.07
+    max_step_backward: float = 0.04
+    max_step_lateral: float = 0.04
+    max_step_turn: float = 0.25
+    zmp_margin: float = 0.02
+    position_tolerance: float = 0.02
+    heading_tolerance: float = 0.04
+    replan_threshold: float = 0.015
+    gravity_compensation: bool = True
+    velocity_compensation: bool = True
+    ramp_duration: float = 0.5
+    ankle_feedback: float = 0.0
+    ankle_damping: float = 0.0
+    swing_ankle_feedback: float = 0.0
+    arm_pose: dict[str, float] = field(
+        default_factory=lambda: {
+            n: robot.STAND_POSE[n] for n in robot.ARM_JOINTS + robot.HEAD_JOINTS
+        }
+    )
+
+    def __post_init__(self) -> None:
+        if not 0.002 <= self.control_dt <= 0.05:
+            raise ValueError(f"control_dt must lie in [0.002, 0.05] s, got {self.control_dt}")
+        if self.single_support_duration <= 4 * self.control_dt:
+            raise ValueError("single_support_duration must span more than 4 control ticks")
+
+    def humanoid_parameters(self) -> placo.HumanoidParameters:
+        p = placo.HumanoidParameters()
+        p.single_support_duration = self.single_support_duration
+        p.single_support_timesteps = self.single_support_timesteps
+        p.double_support_ratio = 0.0
+        p.startend_double_support_ratio = self.startend_double_support_ratio
+        p.planned_timesteps = 4 * self.single_support_timesteps + 8
+        p.walk_com_height = self.com_height
+        p.walk_foot_height = self.foot_height
+        p.walk_trunk_pitch = self.trunk_pitch
+        p.walk_foot_rise_ratio = 0.2
+        p.foot_length = robot.FOOT_LENGTH
+        p.foot_width = robot.FOOT_WIDTH
+        p.feet_spacing = self.feet_spacing
+        p.zmp_margin = self.zmp_margin
+        p.foot_zmp_target_x = 0.0
+        p.foot_zmp_target_y = 0.0
+        p.walk_max_dx_forward = self.max_step_forward
+        p.walk_max_dx_backward = self.max_step_backward
+        p.walk_max_dy = self.max_step_lateral
+        p.walk_max_dtheta = self.max_step_turn
+        p.walk_dtheta_spacing = 0.05
+        return p
+
+
+def measured_model(model: placo.RobotWrapper, observation: Observation) -> None:
+    """Put ``model`` in the measured configuration: joints and trunk pose in the field frame."""
+    set_joints(model, observation.joint_positions)
+    T = np.eye(4)
+    w, x, y, z = observation.trunk_quaternion_in_field
+    T[:3, :3] = [
+        [1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)],
+        [2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)],
+        [2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)],
+    ]
+    T[:3, 3] = observation.trunk_position_in_field
+    model.set_T_world_fbase(T)
+    model.update_kinematics()
+
+
+def feet_center(T_left: np.ndarray, T_right: np.ndarray) -> Pose2D:
+    """The floor pose midway between two foot frames, heading their mean yaw."""
+    left, right = Pose2D.from_matrix(T_left), Pose2D.from_matrix(T_right)
+    yaw = left.yaw + 0.5 * math.remainder(right.yaw - left.yaw, 2 * math.pi)
+    return Pose2D(
+        0.5 * (left.x + right.x), 0.5 * (left.y + right.y), math.remainder(yaw, 2 * math.pi)
+    )
+
+
+class WalkController:
+    """Walks the robot to a target pose of its feet centre, given in the field frame.
+
+    Call :meth:`reset` with the first observation, :meth:`set_target` whenever
+    the goal changes, then :meth:`step` every ``config.control_dt`` seconds; it
+    returns the 20 actuator position targets [rad] in actuator order.
+    """
+
+    def __init__(self, config: WalkConfig | None = None) -> None:
+        self.config = config or WalkConfig()
+        self.parameters = self.config.humanoid_parameters()
+        self.robot = load_robot()
+        self._measured = load_robot()
+        self.solver = placo.KinematicsSolver(self.robot)
+        self.solver.enable_velocity_limits(True)
+        self.solver.dt = self.config.control_dt
+        self.tasks = placo.WalkTasks()
+        self.tasks.initialize_tasks(self.solver, self.robot)
+        self._arms = self.solver.add_joints_task()
+        self._arms.set_joints(self.config.arm_pose)
+        self._arms.configure("arms", "soft", 1.0)
+        self.wpg = placo.WalkPatternGenerator(self.robot, self.parameters)
+        self.planner = placo.FootstepsPlannerNaive(self.parameters)
+        self._trajectory: placo.WPGTrajectory | None = None
+        self._target: Pose2D | None = None
+        self._goal_in_world: Pose2D | None = None
+        self._field_from_world = Pose2D(0.0, 0.0, 0.0)
+        self._t0 = 0.0
+        self._t = 0.0
+        self._last_replan = 0.0
+        self._ramp_from: np.ndarray | None = None
+        self._q_prev: np.ndarray | None = None
+        self.plans = 0
+
+    # ------------------------------------------------------------------ interface
+    def reset(self, observation: Observation) -> None:
+        """Start from the measured state: placo's world is put on the field frame."""
+        cfg = self.config
+        measured_model(self._measured, observation)
+        start = feet_center(self._measured.get_T_world_left(), self._measured.get_T_world_right())
+        T_left = start.compose(Pose2D(0.0, cfg.feet_spacing / 2, 0.0)).matrix()
+        self.robot.set_T_world_fbase(self._measured.get_T_world_fbase())
+        set_joints(self.robot, observation.joint_positions)
+        self.robot.update_kinematics()
+        self.tasks.reach_initial_pose(T_left, cfg.feet_spacing, cfg.com_height, cfg.trunk_pitch)
+        self._field_from_world = Pose2D(0.0, 0.0, 0.0)
+        self._trajectory = None
+        self._target = None
+        self._goal_in_world = None
+        self._t0 = observation.time
+        self._t = 0.0
+        self._ramp_from = observation.joint_positions.copy()
+        self._q_prev = None
+
+    def set_target(self, pose_in_field: Pose2D | None) -> None:
+        """Walk to ``pose_in_field`` (feet centre); ``None`` stops after the current plan."""
+        self._target = pose_in_field
+
+    @property
+    def target(self) -> Pose2D | None:
+        return self._target
+
+    @property
+    def walking(self) -> bool:
+        """True while a footstep plan is being executed."""
+        return self._trajectory is not None
+
+    def measured_pose(self) -> Pose2D:
+        """Feet centre in the field frame, from the last observation."""
+        return feet_center(self._measured.get_T_world_left(), self._measured.get_T_world_right())
+
+    def arrived(self) -> bool:
+        """Standing within the tolerances of the target."""
+        if self._target is None or self.walking:
+            return False
+        return self._within(self.measured_pose(), self._target)
+
+    def step(self, observation: Observation) -> np.ndarray:
+        """Actuator position targets [rad] for this tick, in actuator order."""
+        cfg = self.config
+        self._t = t = observation.time - self._t0
+        measured_model(self._measured, observation)
+        ramping = t < cfg.ramp_duration
+        traj = self._trajectory
+        if traj is not None and t > traj.t_end:
+            traj = self._trajectory = None
+        if not ramping and self._target is not None:
+            if traj is None:
+                if not self._within(self.measured_pose(), self._target):
+                    traj = self._plan(t)
+            elif t - self._last_replan > cfg.single_support_duration * 0.9:
+                traj = self._maybe_replan(t)
+        if traj is not None:
+            self.tasks.update_tasks_from_trajectory(traj, t)
+        self.robot.update_kinematics()
+        self.solver.solve(True)
+        q = joint_vector(self.robot)
+        q_dot = (q - self._q_prev) / cfg.control_dt if self._q_prev is not None else 0.0 * q
+        self._q_prev = q
+        if cfg.velocity_compensation:
+            q = q + DAMPING / KP * q_dot
+        support = self._support_frame(traj, t)
+        if cfg.gravity_compensation:
+            q = q + gravity_feedforward(self.robot, support)
+        if not ramping:
+            q = q + self._balance(observation, traj, t)
+        if ramping and self._ramp_from is not None:
+            s = t / cfg.ramp_duration
+            s = s * s * (3 - 2 * s)
+            q = (1 - s) * self._ramp_from + s * q
+        return q
+
+    # ------------------------------------------------------------------ internals
+    def _balance(self, obs: Observation, traj: placo.WPGTrajectory | None, t: float) -> np.ndarray:
+        """Ankle offsets that push the trunk back to its planned roll and pitch."""
+        cfg = self.config
+        roll, pitch = obs.trunk_roll_pitch
+        e_roll = roll + cfg.ankle_damping * obs.trunk_angular_velocity[0]
+        e_pitch = pitch - cfg.trunk_pitch + cfg.ankle_damping * obs.trunk_angular_velocity[1]
+        out = np.zeros(len(robot.JOINT_NAMES))
+        double = traj is None or traj.support_is_both(t)
+        left_support = double or traj.support_side(t) == _LEFT  # type: ignore[union-attr]
+        for side_support, (pitch_i, roll_i) in zip(
+            (left_support, double or not left_support), (_LEFT_ANKLE, _RIGHT_ANKLE)
+        ):
+            gain = cfg.ankle_feedback if side_support else cfg.swing_ankle_feedback
+            out[pitch_i] = gain * e_pitch
+            out[roll_i] = gain * e_roll
+        return out
+
+    def _within(self, pose: Pose2D, target: Pose2D) -> bool:
+        return (
+            pose.distance(target) <= self.config.position_tolerance
+            and pose.heading_error(target) <= self.config.heading_tolerance
+        )
+
+    def _support_frame(self, traj: placo.WPGTrajectory | None, t: float) -> str:
+        if traj is None or traj.support_is_both(t):
+            return robot.LEFT_FOOT
+        return robot.LEFT_FOOT if traj.support_side(t) == _LEFT else robot.RIGHT_FOOT
+
+    def _correct_estimate(self, side: placo.HumanoidRobot_Side) -> None:
+        """Move the field←world estimate so that placo's ``side`` foot is where it is measured."""
+        if side == _LEFT:
+            measured, planned = self._measured.get_T_world_left(), self.robot.get_T_world_left()
+        else:
+            measured, planned = self._measured.get_T_world_right(), self.robot.get_T_world_right()
+        self._field_from_world = Pose2D.from_matrix(measured).compose(
+            Pose2D.from_matrix(planned).inverse()
+        )
+
+    def _configure_goal(self) -> Pose2D:
+        assert self._target is not None
+        goal = self._field_from_world.inverse().compose(self._target)
+        half = self.config.feet_spacing / 2
+        self.planner.configure(
+            goal.compose(Pose2D(0.0, half, 0.0)).matrix(),
+            goal.compose(Pose2D(0.0, -half, 0.0)).matrix(),
+        )
+        return goal
+
+    def _plan(self, t: float) -> placo.WPGTrajectory | None:
+        self._correct_estimate(_LEFT)
+        goal = self._configure_goal()
+        current = feet_center(self.robot.get_T_world_left(), self.robot.get_T_world_right())
+        local = current.inverse().compose(goal)
+        flying = _LEFT if (local.y > 0.0 or local.yaw > 0.0) else _RIGHT
+        footsteps = self.planner.plan(
+            flying, self.robot.get_T_world_left(), self.robot.get_T_world_right()
+        )
+        supports = placo.FootstepsPlanner.make_supports(footsteps, t, True, False, True)
+        try:
+            traj = self.wpg.plan(supports, self.robot.com_world(), t)
+        except RuntimeError as exc:
+            raise WalkPlanningError(f"placo could not plan the walk: {exc}") from exc
+        self._trajectory = traj
+        self._goal_in_world = goal
+        self._last_replan = t
+        self.plans += 1
+        return traj
+
+    def _maybe_replan(self, t: float) -> placo.WPGTrajectory:
+        traj = self._trajectory
+        assert traj is not None and self._goal_in_world is not None
+        if traj.support_is_both(t) or not self.wpg.can_replan_supports(traj, t):
+            return traj
+        self._correct_estimate(traj.support_side(t))
+        old_goal = self._goal_in_world
+        goal = self._field_from_world.inverse().compose(self._target)  # type: ignore[arg-type]
+        moved = old_goal.distance(goal) + 0.1 * old_goal.heading_error(goal)
+        if moved < self.config.replan_threshold:
+            return traj
+        self._configure_goal()
+        supports = self.wpg.replan_supports(self.planner, traj, t, self._last_replan)
+        traj = self.wpg.replan(supports, traj, t)
+        self._trajectory = traj
+        self._goal_in_world = goal
+        self._last_replan = t
+        self.plans += 1
+        return traj

@@ -1,0 +1,73 @@
+"""The placo walk driving the kid-size robot in MuJoCo."""
+
+from __future__ import annotations
+
+import math
+
+import mujoco
+import numpy as np
+import pytest
+from kickplan_models import kidsize
+
+from controllers import Observation, Pose2D, WalkConfig, WalkController
+
+pytestmark = pytest.mark.physics
+
+
+def _walk(target: Pose2D, duration: float, config: WalkConfig | None = None):
+    """Run the walk in the shipped scene; returns (controller, tilts [rad], time of arrival)."""
+    model = mujoco.MjModel.from_xml_path(str(kidsize.scene_path()))
+    data = mujoco.MjData(model)
+    mujoco.mj_resetDataKeyframe(model, data, model.key("stand").id)
+    walk = WalkController(config)
+    substeps = round(walk.config.control_dt / model.opt.timestep)
+    walk.reset(Observation.from_free_joint_state(data.time, data.qpos, data.qvel))
+    walk.set_target(target)
+    tilts, arrival = [], None
+    while data.time < duration:
+        obs = Observation.from_free_joint_state(data.time, data.qpos, data.qvel)
+        data.ctrl[:] = walk.step(obs)
+        mujoco.mj_step(model, data, nstep=substeps)
+        tilts.append(obs.trunk_tilt)
+        if arrival is None and walk.arrived():
+            arrival = data.time
+    return walk, np.array(tilts), arrival
+
+
+def test_a_few_steps_move_the_robot_forward_and_keep_it_upright() -> None:
+    walk, tilts, _ = _walk(Pose2D(1.0, 0.0, 0.0), duration=3.0)
+    assert walk.walking
+    assert math.degrees(tilts.max()) < 20.0
+    pose = walk.measured_pose()
+    assert pose.x > 0.3
+    assert abs(pose.y) < 0.05
+
+
+def test_turning_on_the_spot() -> None:
+    walk, tilts, arrival = _walk(Pose2D(0.0, 0.0, math.pi / 2), duration=7.0)
+    assert math.degrees(tilts.max()) < 25.0
+    assert arrival is not None
+    pose = walk.measured_pose()
+    assert pose.distance(Pose2D(0, 0, 0)) < 0.05
+    assert math.degrees(pose.heading_error(Pose2D(0, 0, math.pi / 2))) < 5.0
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize(
+    "target",
+    [Pose2D(2.0, 0.0, 0.0), Pose2D(2.0, 0.0, math.pi / 2), Pose2D(0.7, -0.7, -2.4)],
+)
+def test_walk_reaches_far_targets_without_falling(target: Pose2D) -> None:
+    walk, tilts, arrival = _walk(target, duration=20.0)
+    assert math.degrees(tilts.max()) < 25.0
+    assert arrival is not None
+    pose = walk.measured_pose()
+    assert pose.distance(target) < 0.05
+    assert math.degrees(pose.heading_error(target)) < 5.0
+    if target.distance(Pose2D(0, 0, 0)) > 1.5 and target.yaw == 0.0:
+        assert target.x / arrival >= 0.15  # [m/s], start-up and final correction included
+
+
+def test_walk_config_rejects_a_bad_control_period() -> None:
+    with pytest.raises(ValueError, match="control_dt"):
+        WalkConfig(control_dt=0.5)
