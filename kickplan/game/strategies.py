@@ -1,0 +1,212 @@
+"""The paper's four strategies as policies ``(GameState) -> (direction_rad, kick_length)``.
+
+* ``planning``: A* over kicks (:class:`kickplan.Planner`, heuristic ``paper``),
+  re-planned before every kick; the first kick's direction and edge length ℓ.
+* ``reactive``: the single kick from the ball's cell minimising the first-kick
+  cost (SPEC section 3: approach + travel, doubled through a zone) plus the
+  ``paper`` heuristic of the cell it reaches (a goal edge's heuristic is 0).
+* ``forward``: at the opponent goal's centre, the run's kick length.
+* ``expert``: the table's best-ranked candidate direction at the ball's lattice
+  point whose kick (the run's length, up to the goal line) stays clear of every
+  opponent zone; the best-ranked one when none does.
+
+Every policy falls back to ``forward`` when it has nothing to offer (no path,
+a lattice point missing from the table).
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable
+
+import numpy as np
+
+from kickplan.field import DEFAULT_FIELD, Field
+from kickplan.game.config import GameError
+from kickplan.game.expert_table import ExpertTable
+from kickplan.game.simulator import GameState
+from kickplan.grid import Grid
+from kickplan.params import PlannerParams
+from kickplan.planner import Planner
+from kickplan.rings import kick_rings
+
+__all__ = [
+    "STRATEGIES",
+    "Policy",
+    "PlanningPolicy",
+    "ReactivePolicy",
+    "ForwardPolicy",
+    "ExpertPolicy",
+    "make_policy",
+]
+
+#: Strategy names, in report order.
+STRATEGIES = ("planning", "reactive", "forward", "expert")
+
+Policy = Callable[[GameState], tuple[float, float]]
+
+
+def _segments_hit(ax, ay, bx, by, opp: np.ndarray, radius: float) -> np.ndarray:
+    """Per segment (arrays ax..by), whether it comes within ``radius`` (<=) of an opponent."""
+    if opp.shape[0] == 0:
+        return np.zeros(np.shape(ax), dtype=bool)
+    vx = (bx - ax)[..., None]
+    vy = (by - ay)[..., None]
+    wx = opp[:, 0] - ax[..., None]
+    wy = opp[:, 1] - ay[..., None]
+    vv = vx * vx + vy * vy
+    with np.errstate(invalid="ignore", divide="ignore"):
+        t = np.where(vv > 0, (wx * vx + wy * vy) / vv, 0.0)
+    t = np.clip(t, 0.0, 1.0)
+    dx = wx - t * vx
+    dy = wy - t * vy
+    return np.any(np.sqrt(dx * dx + dy * dy) <= radius, axis=-1)
+
+
+class ForwardPolicy:
+    """Kick at the opponent goal's centre with the run's kick length [m]."""
+
+    def __init__(self, kick_length: float, field: Field = DEFAULT_FIELD) -> None:
+        self.kick_length = float(kick_length)
+        self.field = field
+
+    def __call__(self, state: GameState) -> tuple[float, float]:
+        bx, by = state.ball
+        return math.atan2(-by, self.field.half_length - bx), self.kick_length
+
+
+class PlanningPolicy:
+    """A* per SPEC sections 2–3, re-planned from the current state."""
+
+    def __init__(
+        self,
+        kick_length: float,
+        params: PlannerParams | None = None,
+        field: Field = DEFAULT_FIELD,
+        heuristic: str = "paper",
+    ) -> None:
+        self.planner = Planner((float(kick_length),), params or PlannerParams(), field, heuristic)
+        self.fallback = ForwardPolicy(kick_length, field)
+
+    def __call__(self, state: GameState) -> tuple[float, float]:
+        plan = self.planner.plan(state.ball, state.teammates, state.opponents)
+        if not plan.ok:
+            return self.fallback(state)
+        first = plan.kicks[0]
+        return first.direction_rad, first.length
+
+
+class ReactivePolicy:
+    """The one kick minimising cost + heuristic (a depth-one search)."""
+
+    def __init__(
+        self, kick_length: float, params: PlannerParams | None = None, field: Field = DEFAULT_FIELD
+    ) -> None:
+        self.params = params or PlannerParams()
+        self.field = field
+        self.grid = Grid(field, self.params.cell)
+        self.ring = kick_rings((float(kick_length),), self.params.cell)
+        model = self.params.ball_model
+        self.model = model
+        self.edge_time = np.array([model.travel_time(ell) for ell in self.ring.length])
+        self.inv_vmax = 1.0 / model.max_speed(self.ring.longest)
+        self.goal_half_y = field.goal_half_width - self.params.post_clearance
+
+    def __call__(self, state: GameState) -> tuple[float, float]:
+        p, g, f = self.params, self.grid, self.field
+        si, sj = g.snap(*state.ball)
+        x0, y0 = g.centre(si, sj)
+        ti = si + self.ring.di
+        tj = sj + self.ring.dj
+        x1 = -f.half_length + p.cell * (ti + 0.5)
+        y1 = -f.half_width + p.cell * (tj + 0.5)
+        inside = (ti >= 0) & (ti < g.nx) & (tj >= 0) & (tj < g.ny)
+        hx = f.half_length
+        with np.errstate(divide="ignore", invalid="ignore"):
+            tc = np.where(x1 > hx, (hx - x0) / (x1 - x0), 0.0)
+        yc = y0 + tc * (y1 - y0)
+        goal = (ti >= g.nx) & (x1 > hx) & (np.abs(yc) <= self.goal_half_y + 1e-9)
+        ok = inside | goal
+        if not np.any(ok):
+            return ForwardPolicy(self.ring.kick_length[0], f)(state)
+        ends_x = np.where(goal, x0 + tc * (x1 - x0), x1)
+        ends_y = np.where(goal, yc, y1)
+        travel = self.edge_time.copy()
+        for o in np.flatnonzero(goal):
+            ell = float(self.ring.length[o])
+            travel[o] = self.model.travel_time(ell, float(tc[o]) * ell)
+        ax = np.full_like(x1, x0)
+        ay = np.full_like(y1, y0)
+        hit = _segments_hit(ax, ay, ends_x, ends_y, np.asarray(state.opponents), p.opponent_radius)
+        mates = np.asarray(state.teammates)
+        approach0 = float(np.min(np.hypot(mates[:, 0] - x0, mates[:, 1] - y0))) / p.robot_speed
+        cost = approach0 + travel * np.where(hit, p.intersect_factor, 1.0)
+        dgx = np.maximum(hx - x1, 0.0)
+        dgy = np.maximum(np.abs(y1) - self.goal_half_y, 0.0)
+        d_mate = np.min(np.hypot(mates[:, 0][None, :] - x1[:, None], mates[:, 1][None, :] - y1[:, None]), axis=1)
+        h = np.where(goal, 0.0, np.hypot(dgx, dgy) * self.inv_vmax + d_mate / p.robot_speed)
+        score = np.where(ok, cost + h, np.inf)
+        o = int(np.argmin(score))  # first offset wins a tie
+        return math.atan2(y1[o] - y0, x1[o] - x0), float(self.ring.length[o])
+
+
+class ExpertPolicy:
+    """Rhoban-style table lookup with opponent-zone avoidance."""
+
+    def __init__(
+        self,
+        table: ExpertTable,
+        kick_length: float,
+        params: PlannerParams | None = None,
+        field: Field = DEFAULT_FIELD,
+        ball_radius: float = 0.1,
+    ) -> None:
+        self.table = table
+        self.kick_length = float(kick_length)
+        self.params = params or PlannerParams()
+        self.field = field
+        self.ball_radius = ball_radius
+        self.fallback = ForwardPolicy(kick_length, field)
+
+    def clear(self, ball: tuple[float, float], directions: np.ndarray, opponents: np.ndarray) -> np.ndarray:
+        """Per direction, whether the kick's path (up to the goal line) avoids every zone."""
+        bx, by = ball
+        L = self.kick_length
+        ux, uy = np.cos(directions), np.sin(directions)
+        hx = self.field.half_length
+        with np.errstate(divide="ignore", invalid="ignore"):
+            s_goal = np.where(ux > 0, (hx - bx) / ux, np.inf)
+        goal = (s_goal <= L) & (s_goal >= 0) & (np.abs(by + s_goal * uy) <= self.field.goal_half_width)
+        s = np.where(goal, s_goal, L)
+        ax = np.full_like(ux, bx)
+        ay = np.full_like(uy, by)
+        return ~_segments_hit(ax, ay, bx + s * ux, by + s * uy, np.asarray(opponents), self.params.opponent_radius)
+
+    def __call__(self, state: GameState) -> tuple[float, float]:
+        cands = self.table.candidates(state.ball[0], state.ball[1], self.field)
+        if cands.shape[0] == 0:
+            return self.fallback(state)
+        ok = self.clear(state.ball, cands, state.opponents)
+        k = int(np.argmax(ok)) if np.any(ok) else 0
+        return float(cands[k]), self.kick_length
+
+
+def make_policy(
+    name: str,
+    kick_length: float,
+    params: PlannerParams | None = None,
+    field: Field = DEFAULT_FIELD,
+    expert_table: ExpertTable | None = None,
+) -> Policy:
+    """A policy by strategy name; ``expert`` needs ``expert_table``."""
+    if name == "planning":
+        return PlanningPolicy(kick_length, params, field)
+    if name == "reactive":
+        return ReactivePolicy(kick_length, params, field)
+    if name == "forward":
+        return ForwardPolicy(kick_length, field)
+    if name == "expert":
+        if expert_table is None:
+            raise GameError("expert_table", "the expert strategy needs a table")
+        return ExpertPolicy(expert_table, kick_length, params, field)
+    raise GameError("strategy", f"unknown strategy {name!r}; choose {', '.join(STRATEGIES)}")
