@@ -1,0 +1,342 @@
+"""The physics world: a staged scene that steps, reports state and takes servo targets.
+
+Frames and units: the field frame of SPEC section 1 (MuJoCo's world frame is the
+field frame), SI units. Robots are addressed by name (``ours_0``, ``theirs_2``,
+see :mod:`sim_mujoco.names`); joint vectors are in the robot's actuator order
+(``RobotTemplate.actuator_names``, the kid-size ``ACTUATOR_NAMES``).
+
+The world never imports controllers: :func:`sim_mujoco.runner.run_controllers`
+drives it with any callables that map an observation to position targets.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from kickplan.scenario import Scenario
+from sim_mujoco import names
+from sim_mujoco.errors import PhysicsUnstable, UnknownRobot
+from sim_mujoco.scene import INITIAL_KEY, Scene, SceneConfig, build_scene
+from sim_mujoco.state import BallState, BallStatus, RobotObservation, RobotState, Touch
+
+__all__ = ["World", "WorldConfig"]
+
+
+@dataclass(frozen=True)
+class WorldConfig:
+    """How the world judges its state.
+
+    Attributes:
+        fall_tilt: a robot whose trunk z axis leans more than this from the vertical has fallen [rad].
+        fall_height_fraction: ... or whose trunk is lower than this fraction of its stand height.
+        check_every_step: scan contacts for ball touches after every physics step
+            (needed: a kick's contact lasts only a few steps). False steps in C
+            batches and only sees touches at the end of each :meth:`World.step`.
+    """
+
+    fall_tilt: float = 1.0
+    fall_height_fraction: float = 0.5
+    check_every_step: bool = True
+
+
+class _RobotIndex:
+    """Addresses of one robot's elements in the compiled model."""
+
+    def __init__(self, model, name: str, template) -> None:
+        prefix = names.robot_prefix(name)
+        self.name = name
+        self.body = model.body(prefix + template.root_body).id
+        free = model.joint(prefix + template.free_joint)
+        self.qpos_free = int(model.jnt_qposadr[free.id])
+        self.qvel_free = int(model.jnt_dofadr[free.id])
+        self.actuators = np.array([model.actuator(prefix + a).id for a in template.actuator_names])
+        joints = model.actuator_trnid[self.actuators, 0]
+        self.qpos = model.jnt_qposadr[joints].astype(int)
+        self.qvel = model.jnt_dofadr[joints].astype(int)
+        self.stand_height = template.stand_root_height
+        self.sensors = {}
+        for s in range(model.nsensor):
+            sname = model.sensor(s).name
+            if sname.startswith(prefix):
+                adr, dim = int(model.sensor_adr[s]), int(model.sensor_dim[s])
+                self.sensors[sname[len(prefix) :]] = slice(adr, adr + dim)
+
+
+class World:
+    """A MuJoCo world staged from a scenario.
+
+    Build with :meth:`from_scenario` (or from a :class:`~sim_mujoco.scene.Scene`).
+    Attributes ``model`` and ``data`` are the raw MuJoCo objects for anything the
+    API does not cover; the world keeps no state that they do not, except the
+    touch record and the warning counters already reported.
+    """
+
+    def __init__(self, scene: Scene, config: WorldConfig | None = None) -> None:
+        import mujoco
+
+        self._mj = mujoco
+        self.scene = scene
+        self.config = config or WorldConfig()
+        self.model = scene.spec.compile()
+        self.data = mujoco.MjData(self.model)
+        m = self.model
+        self.field = scene.scenario.field if scene.scenario is not None else None
+        self.ball_radius = float(scene.config.ball.radius)
+        self._ball_geom = m.geom(names.BALL_GEOM).id
+        ball_joint = m.joint(names.BALL_JOINT)
+        self._ball_qpos = int(m.jnt_qposadr[ball_joint.id])
+        self._ball_qvel = int(m.jnt_dofadr[ball_joint.id])
+        self._ball_body = m.body(names.BALL_BODY).id
+        self.robot_names: tuple[str, ...] = tuple(r.name for r in scene.robots)
+        self.placements = {r.name: r for r in scene.robots}
+        self._robots = {r.name: _RobotIndex(m, r.name, scene.template) for r in scene.robots}
+        # geom id -> index into robot_names, -1 for geoms of no robot
+        self._geom_robot = np.full(m.ngeom, -1, dtype=int)
+        for k, r in enumerate(self.robot_names):
+            prefix = names.robot_prefix(r)
+            for g in range(m.ngeom):
+                if m.body(int(m.geom_bodyid[g])).name.startswith(prefix):
+                    self._geom_robot[g] = k
+        self._key = m.key(INITIAL_KEY).id if m.nkey else None
+        self.reset()
+
+    @classmethod
+    def from_scenario(
+        cls, scenario: Scenario, scene_config: SceneConfig | None = None, config: WorldConfig | None = None
+    ) -> World:
+        """Stage ``scenario`` (see :func:`sim_mujoco.scene.build_scene`) and compile it."""
+        return cls(build_scene(scenario, scene_config), config)
+
+    # ----------------------------------------------------------------- time
+    @property
+    def timestep(self) -> float:
+        """Physics step [s]."""
+        return float(self.model.opt.timestep)
+
+    @property
+    def time(self) -> float:
+        """Simulation time [s]."""
+        return float(self.data.time)
+
+    def reset(self) -> None:
+        """Back to the staged state: stand pose, ball at rest, no touch recorded."""
+        mj = self._mj
+        if self._key is not None:
+            mj.mj_resetDataKeyframe(self.model, self.data, self._key)
+        else:
+            mj.mj_resetData(self.model, self.data)
+        mj.mj_forward(self.model, self.data)
+        self._warnings_seen = np.zeros(len(self.data.warning), dtype=np.int64)
+        self._touch: Touch | None = None
+        self._touching = -1
+        self._touch_start = 0.0
+        self.touches: list[Touch] = []
+
+    def step(self, n: int = 1) -> None:
+        """Advance ``n`` physics steps, recording ball touches.
+
+        Raises:
+            PhysicsUnstable: MuJoCo raised a warning or the state is not finite.
+        """
+        mj, m, d = self._mj, self.model, self.data
+        if self.config.check_every_step and self.robot_names:
+            for _ in range(n):
+                mj.mj_step(m, d)
+                self._update_touch()
+        else:
+            mj.mj_step(m, d, nstep=n)
+            if self.robot_names:
+                self._update_touch()
+        self.check()
+
+    def run(self, duration: float) -> int:
+        """Step for ``duration`` [s] (rounded to whole steps); returns the number of steps."""
+        n = max(0, round(duration / self.timestep))
+        self.step(n)
+        return n
+
+    def check(self) -> None:
+        """Raise :class:`PhysicsUnstable` if MuJoCo warned since the last check or the state is not finite."""
+        d = self.data
+        counts = np.array([w.number for w in d.warning], dtype=np.int64)
+        new = counts - self._warnings_seen
+        if new.any():
+            self._warnings_seen = counts
+            warned = {
+                self._mj.mjtWarning(i).name.removeprefix("mjWARN_"): int(c)
+                for i, c in enumerate(new)
+                if c > 0
+            }
+            raise PhysicsUnstable(self.time, f"MuJoCo warnings {warned}", warned)
+        if not (np.isfinite(d.qpos).all() and np.isfinite(d.qvel).all()):
+            raise PhysicsUnstable(self.time, "non-finite joint positions or velocities")
+
+    # ----------------------------------------------------------------- ball
+    def ball_state(self) -> BallState:
+        """The ball's position, velocity and spin in the field frame."""
+        q, v = self.data.qpos, self.data.qvel
+        a, b = self._ball_qpos, self._ball_qvel
+        # A free joint's angular velocity is in the body frame; rotate it to the field.
+        rot = self.data.xmat[self._ball_body].reshape(3, 3)
+        w = rot @ v[b + 3 : b + 6]
+        return BallState(
+            position=tuple(float(x) for x in q[a : a + 3]),
+            velocity=tuple(float(x) for x in v[b : b + 3]),
+            angular_velocity=tuple(float(x) for x in w),
+        )
+
+    def set_ball(self, position=None, velocity=(0.0, 0.0, 0.0), angular_velocity=(0.0, 0.0, 0.0)) -> None:
+        """Place the ball at ``position`` ((x, y) on the turf or (x, y, z)) [m] with a velocity [m/s]
+        and spin [rad/s] in the field frame."""
+        q, v = self.data.qpos, self.data.qvel
+        a, b = self._ball_qpos, self._ball_qvel
+        if position is not None:
+            p = list(position) + ([self.ball_radius] if len(position) == 2 else [])
+            q[a : a + 3] = p
+            q[a + 3 : a + 7] = [1.0, 0.0, 0.0, 0.0]
+        vel = list(velocity) + ([0.0] if len(velocity) == 2 else [])
+        v[b : b + 3] = vel
+        v[b + 3 : b + 6] = angular_velocity  # identity orientation after a placement
+        self._mj.mj_forward(self.model, self.data)
+
+    def ball_status(self) -> str:
+        """:class:`BallStatus` of the ball now: in play, in a goal, or out (whole ball over a line)."""
+        f = self.field
+        if f is None:
+            return BallStatus.IN_PLAY
+        x, y, z = self.data.qpos[self._ball_qpos : self._ball_qpos + 3]
+        r = self.ball_radius
+        over_goal_line = abs(x) > f.half_length + r
+        if over_goal_line and abs(y) < f.goal_half_width and z < f.goal_height:
+            return BallStatus.GOAL_OPPONENT if x > 0 else BallStatus.GOAL_OWN
+        if over_goal_line or abs(y) > f.half_width + r:
+            return BallStatus.OUT
+        return BallStatus.IN_PLAY
+
+    # ---------------------------------------------------------------- touches
+    def _update_touch(self) -> None:
+        d = self.data
+        n = d.ncon
+        touching = -1
+        if n:
+            g = d.contact.geom[:n]
+            hit = g == self._ball_geom
+            rows = hit.any(axis=1)
+            if rows.any():
+                other = np.where(hit[rows, 0], g[rows, 1], g[rows, 0])
+                robots = self._geom_robot[other]
+                robots = robots[robots >= 0]
+                if robots.size:
+                    touching = int(robots[0])
+        if touching >= 0:
+            if touching != self._touching:
+                self._touch_start = self.time
+            self._touch = Touch(self.robot_names[touching], self.time, self._touch_start)
+            if not self.touches or self.touches[-1].first_time != self._touch_start or (
+                self.touches[-1].robot != self._touch.robot
+            ):
+                self.touches.append(self._touch)
+            else:
+                self.touches[-1] = self._touch
+        self._touching = touching
+
+    @property
+    def last_touch(self) -> Touch | None:
+        """The robot that touched the ball last and when (like dm_control soccer's last hit)."""
+        return self._touch
+
+    # ----------------------------------------------------------------- robots
+    def _robot(self, name: str) -> _RobotIndex:
+        try:
+            return self._robots[name]
+        except KeyError:
+            raise UnknownRobot(name, self.robot_names) from None
+
+    def robot_state(self, name: str) -> RobotState:
+        """The trunk's pose and velocity in the field frame."""
+        r = self._robot(name)
+        d = self.data
+        rot = d.xmat[r.body].reshape(3, 3)
+        v = d.qvel[r.qvel_free : r.qvel_free + 6]
+        w_field = rot @ v[3:6]
+        return RobotState(
+            name=name,
+            position=tuple(float(x) for x in d.xpos[r.body]),
+            heading=float(math.atan2(rot[1, 0], rot[0, 0])),
+            velocity=tuple(float(x) for x in v[0:3]),
+            yaw_rate=float(w_field[2]),
+            tilt=float(math.acos(max(-1.0, min(1.0, rot[2, 2])))),
+        )
+
+    def joint_positions(self, name: str) -> np.ndarray:
+        """Joint angles [rad] of robot ``name`` in actuator order (a copy)."""
+        return self.data.qpos[self._robot(name).qpos].copy()
+
+    def joint_velocities(self, name: str) -> np.ndarray:
+        """Joint speeds [rad/s] in actuator order (a copy)."""
+        return self.data.qvel[self._robot(name).qvel].copy()
+
+    def targets(self, name: str) -> np.ndarray:
+        """The current position targets [rad] (``ctrl``) in actuator order (a copy)."""
+        return self.data.ctrl[self._robot(name).actuators].copy()
+
+    def set_targets(self, name: str, targets) -> None:
+        """Set robot ``name``'s servo position targets [rad], actuator order.
+
+        Raises:
+            kickplan.errors.InvalidInput: wrong length or non-finite values.
+        """
+        from kickplan.errors import InvalidInput
+
+        r = self._robot(name)
+        t = np.asarray(targets, dtype=float)
+        if t.shape != (len(r.actuators),):
+            raise InvalidInput("targets", f"{name} needs {len(r.actuators)} targets, got shape {t.shape}")
+        if not np.isfinite(t).all():
+            raise InvalidInput("targets", f"{name}: targets must be finite")
+        self.data.ctrl[r.actuators] = t
+
+    def stand_targets(self) -> np.ndarray:
+        """The stand pose [rad] in actuator order."""
+        return np.array(self.scene.template.stand_joint_positions)
+
+    def is_fallen(self, name: str) -> bool:
+        """True if the trunk leans more than ``fall_tilt`` or has sunk below the fall height."""
+        s = self.robot_state(name)
+        r = self._robot(name)
+        return s.tilt > self.config.fall_tilt or s.position[2] < self.config.fall_height_fraction * r.stand_height
+
+    def fallen_robots(self) -> tuple[str, ...]:
+        """Names of the robots that have fallen."""
+        return tuple(n for n in self.robot_names if self.is_fallen(n))
+
+    def observe(self, name: str) -> RobotObservation:
+        """Everything robot ``name``'s controller may read."""
+        from kickplan_models.kidsize import constants as kc
+
+        r = self._robot(name)
+        d = self.data
+        sd = d.sensordata
+
+        def sensor(key: str, n: int) -> tuple[float, ...]:
+            s = r.sensors.get(key)
+            return tuple(float(x) for x in sd[s]) if s is not None else (0.0,) * n
+
+        return RobotObservation(
+            time=self.time,
+            name=name,
+            joint_positions=d.qpos[r.qpos].copy(),
+            joint_velocities=d.qvel[r.qvel].copy(),
+            trunk_quat=tuple(float(x) for x in d.qpos[r.qpos_free + 3 : r.qpos_free + 7]),
+            gyro=sensor(kc.GYRO_SENSOR, 3),
+            accelerometer=sensor(kc.ACCEL_SENSOR, 3),
+            robot=self.robot_state(name),
+            ball=self.ball_state(),
+            foot_touch=(
+                sensor(kc.LEFT_FOOT_TOUCH_SENSOR, 1)[0],
+                sensor(kc.RIGHT_FOOT_TOUCH_SENSOR, 1)[0],
+            ),
+        )
