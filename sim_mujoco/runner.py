@@ -3,8 +3,9 @@
 A controller is any callable ``controller(observation) -> targets`` (positions
 [rad] in actuator order), or an object with a ``step(observation)`` method. The
 observation is built by ``observe(world, robot_name)``, by default
-:meth:`World.observe`; a controllers package with its own observation
-dataclass passes its own ``observe``. Nothing here imports controllers.
+:func:`controller_observation` (the ``controllers`` package's ``Observation``,
+imported only when a run starts); :meth:`World.observe` gives a richer one
+with the ball and sensors. The world itself never imports controllers.
 """
 
 from __future__ import annotations
@@ -14,7 +15,14 @@ from typing import Any
 
 from sim_mujoco.world import World
 
-__all__ = ["run_controllers"]
+__all__ = ["run_controllers", "controller_observation"]
+
+
+def controller_observation(world: World, name: str):
+    """The ``controllers`` package's :class:`~controllers.Observation` of robot ``name``."""
+    from controllers import Observation  # imported only where controllers are run
+
+    return Observation.from_free_joint_state(world.time, world.robot_qpos(name), world.robot_qvel(name))
 
 
 def _as_callable(controller: Any) -> Callable[[Any], Any]:
@@ -34,7 +42,7 @@ def run_controllers(
     Robots without a controller keep their last targets. ``stop(world)``, checked
     after every control tick, ends the run early. Returns the simulated time [s].
     """
-    observe = observe or World.observe
+    observe = observe or controller_observation
     steps_per_tick = max(1, round(control_period / world.timestep))
     ticks = max(0, round(duration / (steps_per_tick * world.timestep)))
     fns = {name: _as_callable(c) for name, c in controllers.items()}

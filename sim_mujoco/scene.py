@@ -210,6 +210,12 @@ def _min_distance(model, data, geoms_a, geoms_b) -> float:
     return best
 
 
+def _gap_phrase(gap: float, min_gap: float) -> str:
+    if gap < 0:
+        return f"collision geoms {-gap:.3f} m deep into each other"
+    return f"collision geoms {gap:.3f} m apart, at least {min_gap:g} m needed"
+
+
 def _check_clearances(model, qpos, robots, template: RobotTemplate, scenario: Scenario, min_gap: float):
     """Raise :class:`SceneError` for the first robot that touches another robot or the ball."""
     import mujoco
@@ -231,9 +237,8 @@ def _check_clearances(model, qpos, robots, template: RobotTemplate, scenario: Sc
             if gap < min_gap:
                 raise SceneError(
                     r.scenario_field,
-                    f"robot at ({px}, {py}) overlaps the ball at ({bx}, {by}): their collision "
-                    f"geoms are {gap:.3f} m apart (at least {min_gap:g} m needed, centres "
-                    f"{centre_gap:.3f} m apart)",
+                    f"robot at ({px}, {py}) overlaps the ball at ({bx}, {by}) "
+                    f"({_gap_phrase(gap, min_gap)}, centres {centre_gap:.3f} m apart)",
                 )
         for other in robots[i + 1 :]:
             qx, qy = other.position
@@ -243,9 +248,8 @@ def _check_clearances(model, qpos, robots, template: RobotTemplate, scenario: Sc
                 if gap < min_gap:
                     raise SceneError(
                         other.scenario_field,
-                        f"robot at ({qx}, {qy}) overlaps {r.scenario_field} at ({px}, {py}): their "
-                        f"collision geoms are {gap:.3f} m apart (at least {min_gap:g} m needed, "
-                        f"centres {d:.3f} m apart)",
+                        f"robot at ({qx}, {qy}) overlaps {r.scenario_field} at ({px}, {py}) "
+                        f"({_gap_phrase(gap, min_gap)}, centres {d:.3f} m apart)",
                     )
 
 

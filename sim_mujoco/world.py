@@ -57,6 +57,9 @@ class _RobotIndex:
         self.qpos = model.jnt_qposadr[joints].astype(int)
         self.qvel = model.jnt_dofadr[joints].astype(int)
         self.stand_height = template.stand_root_height
+        # The robot's own qpos/qvel block: free joint first, then its joints.
+        self.nq = 7 + len(self.qpos)
+        self.nv = 6 + len(self.qvel)
         self.sensors = {}
         for s in range(model.nsensor):
             sname = model.sensor(s).name
@@ -278,6 +281,20 @@ class World:
     def joint_velocities(self, name: str) -> np.ndarray:
         """Joint speeds [rad/s] in actuator order (a copy)."""
         return self.data.qvel[self._robot(name).qvel].copy()
+
+    def robot_qpos(self, name: str) -> np.ndarray:
+        """Robot ``name``'s block of ``qpos`` (a copy): free joint (x, y, z, qw, qx, qy, qz), then joints.
+
+        For the kid-size model the joints follow in actuator order.
+        """
+        r = self._robot(name)
+        return self.data.qpos[r.qpos_free : r.qpos_free + r.nq].copy()
+
+    def robot_qvel(self, name: str) -> np.ndarray:
+        """Robot ``name``'s block of ``qvel`` (a copy): free joint (linear velocity in the field
+        frame [m/s], angular velocity in the trunk frame [rad/s]), then joint speeds."""
+        r = self._robot(name)
+        return self.data.qvel[r.qvel_free : r.qvel_free + r.nv].copy()
 
     def targets(self, name: str) -> np.ndarray:
         """The current position targets [rad] (``ctrl``) in actuator order (a copy)."""
