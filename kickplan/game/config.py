@@ -39,6 +39,9 @@ class GameConfig:
             (0: kicks execute exactly as planned).
         kick_length_noise: relative std of a Gaussian error on the kick length
             (0: exact).
+        teammates_follow: whether our robots other than the next kicker walk towards
+            the ball like everyone else (the issue's rule); False keeps them where
+            they stand, for experiments.
         possession_dt: sampling step used to integrate possession while the ball
             rolls [s].
     """
@@ -53,6 +56,7 @@ class GameConfig:
     goalkeeper_depth: float = 0.20
     kick_direction_noise: float = 0.0
     kick_length_noise: float = 0.0
+    teammates_follow: bool = True
     possession_dt: float = 0.02
 
     def __post_init__(self) -> None:
@@ -60,7 +64,13 @@ class GameConfig:
             value = getattr(self, name)
             if not (math.isfinite(value) and value > 0):
                 raise GameError(f"game.{name}", f"must be > 0, got {value!r}")
-        for name in ("ball_radius", "post_margin", "goalkeeper_depth", "kick_direction_noise", "kick_length_noise"):
+        for name in (
+            "ball_radius",
+            "post_margin",
+            "goalkeeper_depth",
+            "kick_direction_noise",
+            "kick_length_noise",
+        ):
             value = getattr(self, name)
             if not (math.isfinite(value) and value >= 0):
                 raise GameError(f"game.{name}", f"must be >= 0, got {value!r}")

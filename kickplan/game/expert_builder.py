@@ -69,8 +69,15 @@ class ExpertTableConfig:
     max_iterations: int = 1000
 
     def __post_init__(self) -> None:
-        for name in ("kick_length", "accuracy", "heading_step_deg", "kick_cost", "robot_speed",
-                     "ball_speed", "tolerance"):
+        for name in (
+            "kick_length",
+            "accuracy",
+            "heading_step_deg",
+            "kick_cost",
+            "robot_speed",
+            "ball_speed",
+            "tolerance",
+        ):
             v = getattr(self, name)
             if not (math.isfinite(v) and v > 0):
                 raise InvalidInput(f"expert_table.{name}", f"must be > 0, got {v!r}")
@@ -80,7 +87,9 @@ class ExpertTableConfig:
                 raise InvalidInput(f"expert_table.{name}", f"must be >= 0, got {v!r}")
         for name in ("samples", "rows", "max_iterations"):
             if getattr(self, name) < 1:
-                raise InvalidInput(f"expert_table.{name}", f"must be >= 1, got {getattr(self, name)!r}")
+                raise InvalidInput(
+                    f"expert_table.{name}", f"must be >= 1, got {getattr(self, name)!r}"
+                )
 
 
 def _outcomes(cfg: ExpertTableConfig, field: Field):
@@ -94,7 +103,9 @@ def _outcomes(cfg: ExpertTableConfig, field: Field):
     headings = np.where(headings > math.pi + 1e-12, headings - 2 * math.pi, headings)
     rng = np.random.default_rng(cfg.seed)
     d_theta = rng.normal(0.0, math.radians(cfg.direction_noise_deg), cfg.samples)
-    d_len = np.maximum(cfg.kick_length * (1.0 + rng.normal(0.0, cfg.length_noise, cfg.samples)), 1e-3)
+    d_len = np.maximum(
+        cfg.kick_length * (1.0 + rng.normal(0.0, cfg.length_noise, cfg.samples)), 1e-3
+    )
     px = -hx + acc * np.arange(nx)
     py = -hy + acc * np.arange(ny)
     X, Y = np.meshgrid(px, py, indexing="ij")
@@ -130,8 +141,11 @@ def _outcomes(cfg: ExpertTableConfig, field: Field):
     return (nx, ny, headings, terminal, term_cost, step_cost, base, fx, fy)
 
 
-def build_expert_table(cfg: ExpertTableConfig = ExpertTableConfig(), field: Field = DEFAULT_FIELD,
-                       kick_name: str = "classic") -> ExpertTable:
+def build_expert_table(
+    cfg: ExpertTableConfig = ExpertTableConfig(),
+    field: Field = DEFAULT_FIELD,
+    kick_name: str = "classic",
+) -> ExpertTable:
     """Run the value iteration and rank each lattice point's headings."""
     nx, ny, headings, terminal, term_cost, step_cost, base, fx, fy = _outcomes(cfg, field)
     live = ~terminal
@@ -168,5 +182,7 @@ def build_expert_table(cfg: ExpertTableConfig = ExpertTableConfig(), field: Fiel
 
 def default_config(kick_length: float, ball_model: BallModel | None = None) -> ExpertTableConfig:
     """The configuration the shipped tables were built with, for ``kick_length`` [m]."""
-    speed = ball_model.ball_speed if ball_model is not None and ball_model.kind == "constant" else 1.0
+    speed = (
+        ball_model.ball_speed if ball_model is not None and ball_model.kind == "constant" else 1.0
+    )
     return ExpertTableConfig(kick_length=float(kick_length), ball_speed=speed)

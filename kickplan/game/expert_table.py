@@ -71,7 +71,10 @@ class ExpertTable:
         object.__setattr__(
             self, "_candidates", {p: np.array(c, dtype=np.float64) for p, c in by_point.items()}
         )
-        shape = (max((p[0] for p in by_point), default=-1) + 1, max((p[1] for p in by_point), default=-1) + 1)
+        shape = (
+            max((p[0] for p in by_point), default=-1) + 1,
+            max((p[1] for p in by_point), default=-1) + 1,
+        )
         object.__setattr__(self, "_shape", shape)
 
     @property
@@ -87,7 +90,7 @@ class ExpertTable:
         return int(ix), int(iy)
 
     def candidates(self, x: float, y: float, field: Field = DEFAULT_FIELD) -> np.ndarray:
-        """Kick directions [rad] for a ball at (x, y), best first (empty where the table has none)."""
+        """Kick directions [rad] for a ball at (x, y), best first (empty if the table has none)."""
         got = self._candidates.get(self.lattice_index(x, y, field))  # type: ignore[attr-defined]
         return got if got is not None else np.empty(0)
 
@@ -118,13 +121,18 @@ class ExpertTable:
         if not isinstance(d, dict):
             raise bad("expected a JSON object with keys 'accuracy' and 'actions'")
         acc = d.get("accuracy")
-        if isinstance(acc, bool) or not isinstance(acc, int | float) or not (
-            math.isfinite(acc) and acc > 0
+        if (
+            isinstance(acc, bool)
+            or not isinstance(acc, int | float)
+            or not (math.isfinite(acc) and acc > 0)
         ):
             raise bad(f"'accuracy' must be a positive number [m], got {acc!r}")
         actions = d.get("actions")
         if not isinstance(actions, list) or not actions:
-            raise bad("'actions' must be a non-empty list of [ix, iy, kickName, orientation, tolerance, score]")
+            raise bad(
+                "'actions' must be a non-empty list of "
+                "[ix, iy, kickName, orientation, tolerance, score]"
+            )
         rows = []
         for k, a in enumerate(actions):
             if not isinstance(a, list) or len(a) != 6:
@@ -135,7 +143,10 @@ class ExpertTable:
             if not isinstance(name, str):
                 raise bad(f"actions[{k}]: kickName must be a string, got {name!r}")
             nums = (orientation, tolerance, score)
-            if any(isinstance(v, bool) or not isinstance(v, int | float) or not math.isfinite(v) for v in nums):
+            if any(
+                isinstance(v, bool) or not isinstance(v, int | float) or not math.isfinite(v)
+                for v in nums
+            ):
                 raise bad(f"actions[{k}]: orientation, tolerance and score must be finite numbers")
             if tolerance < 0:
                 raise bad(f"actions[{k}]: tolerance must be >= 0, got {tolerance!r}")
@@ -156,7 +167,9 @@ def load_expert_table(path: str | Path) -> ExpertTable:
     try:
         d = json.loads(text)
     except json.JSONDecodeError as exc:
-        raise ExpertTableError("expert_table", f"{p} is not JSON ({exc.msg}, line {exc.lineno})") from None
+        raise ExpertTableError(
+            "expert_table", f"{p} is not JSON ({exc.msg}, line {exc.lineno})"
+        ) from None
     return ExpertTable.from_dict(d, source=str(p))
 
 

@@ -38,8 +38,23 @@ def walk(pos, target_x, target_y, speed, stop_at, duration):
 
 @njit(cache=True)
 def roll_possession(
-    bx, by, ux, uy, v0, s_end, t_end, kind, speed, decel, drag,
-    mates, target_x, target_y, robot_speed, reach, dt,
+    bx,
+    by,
+    ux,
+    uy,
+    v0,
+    s_end,
+    t_end,
+    kind,
+    speed,
+    decel,
+    drag,
+    mates,
+    target_x,
+    target_y,
+    robot_speed,
+    reach,
+    dt,
 ):
     """Time [s] within ``[0, t_end]`` during which one of ``mates`` is within ``reach`` of the ball.
 

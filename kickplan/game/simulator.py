@@ -25,9 +25,10 @@ Rules (SPEC section 5, each a :class:`GameConfig` field):
 * While the ball rolls, every robot walks at robot speed straight towards its
   rest point (stopping ``reach`` short of it); the opponent goalkeeper moves
   along its line between the posts towards the rest point's y.
-* At rest, if an opponent came within ``reach`` of the rest point strictly
-  before our first robot to get there (times counted from the kick), it
-  intercepts. Else our closest robot walks there (the
+* At rest, if an opponent can come within ``reach`` of the stopped ball
+  strictly before our closest robot, it intercepts (robots already within reach
+  when it stops tie, and a tie goes to us; an opponent standing there is then
+  in the next kick's way). Else our closest robot walks there (the
   others keep walking) and becomes the next kicker.
 * The game ends as ``timeout`` once ``time_cap`` is passed.
 * Possession: time during which one of our robots is within ``reach`` of the
@@ -272,13 +273,19 @@ class Game:
                     t_opp[gk] = max(lo - gy, gy - hi, 0.0) / v
         return t_mates, t_opp
 
-    def _move_all(self, x: float, y: float, duration: float) -> None:
-        """Everyone walks towards (x, y) for ``duration`` [s]; the keeper along its line."""
+    def _move_all(self, x: float, y: float, duration: float, walker: int | None = None) -> None:
+        """Everyone walks towards (x, y) for ``duration`` [s]; the keeper along its line.
+
+        With ``teammates_follow`` off only our robot ``walker`` (if any) moves.
+        """
         if duration <= 0.0:
             return
         c = self.config
         v = c.robot_speed
-        walk(self.teammates, x, y, v, c.reach, duration)
+        if c.teammates_follow:
+            walk(self.teammates, x, y, v, c.reach, duration)
+        elif walker is not None:
+            walk(self.teammates[walker : walker + 1], x, y, v, c.reach, duration)
         gk = self.goalkeeper
         if gk is None:
             walk(self.opponents, x, y, v, c.reach, duration)
@@ -293,19 +300,17 @@ class Game:
         self.opponents[gk, 0] = c.goalkeeper_x
         self.opponents[gk, 1] = gy
 
-    def _settle(self, arrivals: tuple[np.ndarray, np.ndarray] | None = None,
-                t_roll: float = 0.0) -> tuple[str, str, int | None]:
-        """The ball has come to rest at game time ``self.time``: who gets there first?
+    def _settle(self) -> tuple[str, str, int | None]:
+        """The ball is at rest at game time ``self.time``: who reaches the stopped ball first?
 
-        ``arrivals`` are the robots' times [s] to come within reach of the rest
-        point counted from the kick, ``t_roll`` [s] before now (every robot has
-        walked straight at it since); the earliest arrival wins, ties to us. Our
-        robot then walks in, the others keep walking, and possession is not
-        counted until it is within reach (it kicks at once: deciding takes no
-        game time). Returns ``(event, cause, interceptor)``.
+        Times count from now; robots already within reach when it stops tie, and
+        a tie goes to us (an opponent must be strictly first). Our robot then
+        walks in, the others keep walking, and possession is not counted until
+        it is within reach (it kicks at once: deciding takes no game time).
+        Returns ``(event, cause, interceptor)``.
         """
         x, y = float(self.ball[0]), float(self.ball[1])
-        t_mates, t_opp = arrivals if arrivals is not None else self._arrival_times(x, y)
+        t_mates, t_opp = self._arrival_times(x, y)
         ours = int(np.argmin(t_mates))  # first index wins a tie
         t_ours = float(t_mates[ours])
         if t_opp.shape[0]:
@@ -315,17 +320,17 @@ class Game:
             theirs, t_theirs = -1, math.inf
         cap = self.config.time_cap
         if t_theirs < t_ours - _EPS:
-            wait = max(t_theirs - t_roll, 0.0)
+            wait = t_theirs
             if self.time + wait > cap:
                 return self._end_timeout()
             self._move_all(x, y, wait)
             self.time += wait
             self.outcome, self.cause = "interception", "reached"
             return "interception", "reached", theirs
-        wait = max(t_ours - t_roll, 0.0)
+        wait = t_ours
         if self.time + wait > cap:
             return self._end_timeout()
-        self._move_all(x, y, wait)
+        self._move_all(x, y, wait, walker=ours)
         self.time += wait
         self.kicker = ours
         return "rest", "rest", None
@@ -412,7 +417,12 @@ class Game:
             self.intersected += 1
             for j in crossed[np.argsort(entries[crossed], kind="stable")]:
                 if self.rng.random() >= c.pass_through_probability:
-                    s_end, event, cause, interceptor = float(entries[j]), "interception", "zone", int(j)
+                    s_end, event, cause, interceptor = (
+                        float(entries[j]),
+                        "interception",
+                        "zone",
+                        int(j),
+                    )
                     break
         kind, speed, decel, drag = self._model
         t_roll = travel_time(kind, speed, decel, drag, length, min(s_end, length))
@@ -421,8 +431,23 @@ class Game:
         end_x, end_y = bx + ux * s_end, by + uy * s_end
         t_poss = min(t_roll, max(c.time_cap - t0, 0.0))
         self.possession_time += roll_possession(
-            bx, by, ux, uy, v0, s_end, t_poss, kind, speed, decel, drag,
-            self.teammates, rest_x, rest_y, c.robot_speed, c.reach, c.possession_dt,
+            bx,
+            by,
+            ux,
+            uy,
+            v0,
+            s_end,
+            t_poss,
+            kind,
+            speed,
+            decel,
+            drag,
+            self.teammates,
+            rest_x,
+            rest_y,
+            c.robot_speed if c.teammates_follow else 0.0,
+            c.reach,
+            c.possession_dt,
         )
         if t0 + t_roll > c.time_cap:
             self._move_all(rest_x, rest_y, c.time_cap - t0)
@@ -431,14 +456,13 @@ class Game:
             self.outcome, self.cause = "timeout", "time_cap"
             event, cause, interceptor = "timeout", "time_cap", None
         else:
-            arrivals = self._arrival_times(rest_x, rest_y) if event == "rest" else None
             self._move_all(rest_x, rest_y, t_roll)
             self.time = t0 + t_roll
             self.ball[:] = (end_x, end_y)
             if event != "rest":
                 self.outcome, self.cause = event, cause
             else:
-                event, cause, interceptor = self._settle(arrivals, t_roll)
+                event, cause, interceptor = self._settle()
         outcome = KickOutcome(
             event=event,
             cause=cause,

@@ -143,7 +143,9 @@ class ReactivePolicy:
         cost = approach0 + travel * np.where(hit, p.intersect_factor, 1.0)
         dgx = np.maximum(hx - x1, 0.0)
         dgy = np.maximum(np.abs(y1) - self.goal_half_y, 0.0)
-        d_mate = np.min(np.hypot(mates[:, 0][None, :] - x1[:, None], mates[:, 1][None, :] - y1[:, None]), axis=1)
+        d_mate = np.min(
+            np.hypot(mates[:, 0][None, :] - x1[:, None], mates[:, 1][None, :] - y1[:, None]), axis=1
+        )
         h = np.where(goal, 0.0, np.hypot(dgx, dgy) * self.inv_vmax + d_mate / p.robot_speed)
         score = np.where(ok, cost + h, np.inf)
         o = int(np.argmin(score))  # first offset wins a tie
@@ -168,7 +170,9 @@ class ExpertPolicy:
         self.ball_radius = ball_radius
         self.fallback = ForwardPolicy(kick_length, field)
 
-    def clear(self, ball: tuple[float, float], directions: np.ndarray, opponents: np.ndarray) -> np.ndarray:
+    def clear(
+        self, ball: tuple[float, float], directions: np.ndarray, opponents: np.ndarray
+    ) -> np.ndarray:
         """Per direction, whether the kick's path (up to the goal line) avoids every zone."""
         bx, by = ball
         L = self.kick_length
@@ -176,11 +180,15 @@ class ExpertPolicy:
         hx = self.field.half_length
         with np.errstate(divide="ignore", invalid="ignore"):
             s_goal = np.where(ux > 0, (hx - bx) / ux, np.inf)
-        goal = (s_goal <= L) & (s_goal >= 0) & (np.abs(by + s_goal * uy) <= self.field.goal_half_width)
+        goal = (
+            (s_goal <= L) & (s_goal >= 0) & (np.abs(by + s_goal * uy) <= self.field.goal_half_width)
+        )
         s = np.where(goal, s_goal, L)
         ax = np.full_like(ux, bx)
         ay = np.full_like(uy, by)
-        return ~_segments_hit(ax, ay, bx + s * ux, by + s * uy, np.asarray(opponents), self.params.opponent_radius)
+        return ~_segments_hit(
+            ax, ay, bx + s * ux, by + s * uy, np.asarray(opponents), self.params.opponent_radius
+        )
 
     def __call__(self, state: GameState) -> tuple[float, float]:
         cands = self.table.candidates(state.ball[0], state.ball[1], self.field)
