@@ -10,6 +10,14 @@ import pytest
 
 sys.path.insert(0, str(Path(__file__).parent))  # tests/reference_graph.py
 
+import reference_graph  # noqa: E402
+
+from kickplan import BallModel  # noqa: E402
+
+# The reference evaluates the deceleration formula as the planner does (see DECEL_FORM).
+if BallModel("deceleration", deceleration=0.5).travel_time(2.0) != 2.0 * 2.0**0.5:
+    reference_graph.DECEL_FORM = "literal"
+
 #: SPEC section 4 example scenario.
 SPEC_EXAMPLE = {
     "ball": [-3.0, 0.2],

@@ -75,6 +75,15 @@ class Geometry:
         return (-self.half_length + self.cell * (i + 0.5), -self.half_width + self.cell * (j + 0.5))
 
 
+#: How :meth:`Model.travel` evaluates the SPEC deceleration formula. "exact" writes
+#: v0² - 2as as 2a(ℓ - s) (equal by definition of v0), which is exact at s = ℓ; "literal"
+#: evaluates v0*v0 - 2*a*s with v0 = sqrt(2aℓ) already rounded, which is off by up to
+#: ~4e-8 s at s = ℓ, as kickplan did when these tests were written (the xfail BUG tests in
+#: test_ballmodel.py). conftest.py picks the form the planner uses, so that the graph
+#: comparisons stay at 1e-9 before and after that fix; test_ballmodel.py checks exactness.
+DECEL_FORM = "exact"
+
+
 @dataclass(frozen=True)
 class Model:
     """Ball model: ``constant`` at ``ball_speed`` or ``deceleration`` at ``deceleration``."""
@@ -91,7 +100,9 @@ class Model:
             return s / self.ball_speed
         a = self.deceleration
         v0 = np.sqrt(2.0 * a * ell)
-        return (v0 - np.sqrt(np.maximum(v0 * v0 - 2.0 * a * s, 0.0))) / a
+        if DECEL_FORM == "literal":
+            return (v0 - np.sqrt(np.maximum(v0 * v0 - 2.0 * a * s, 0.0))) / a
+        return (v0 - np.sqrt(np.maximum(2.0 * a * (ell - s), 0.0))) / a
 
     def heuristic_speed(self, longest_edge: float) -> float:
         if self.kind == "constant":
@@ -351,12 +362,12 @@ def heuristic(p: Problem, kind: str):
 
 
 def travel_exact(model: Model, ell: float, s: float) -> float:
-    """Travel time without cancellation: t = 2s / (v0 + sqrt(v0² - 2as)) (same value as SPEC's)."""
+    """Travel time without cancellation: v0² - 2as written as 2a(ℓ - s) (v0² = 2aℓ by
+    definition), so t = (sqrt(2aℓ) - sqrt(2a(ℓ - s))) / a is exact at s = ℓ too."""
     if model.kind == "constant":
         return s / model.ball_speed
     a = model.deceleration
-    v0 = math.sqrt(2.0 * a * ell)
-    return 2.0 * s / (v0 + math.sqrt(max(v0 * v0 - 2.0 * a * s, 0.0)))
+    return (math.sqrt(2.0 * a * ell) - math.sqrt(max(2.0 * a * (ell - s), 0.0))) / a
 
 
 # --------------------------------------------------------------------------------------
@@ -477,3 +488,30 @@ def check_plan(plan: dict, p: Problem, time_tol: float = 1e-9) -> None:
         assert abs(k["time"] - expected) <= time_tol, (n, k["time"], expected)
         total += k["time"]
     assert abs(plan["cost"] - total) <= 1e-9
+
+
+DECEL = {"ball_model": "deceleration", "deceleration": 0.5}
+
+#: (kick lengths, fixed params, number of random scenarios) on the default field. The fixed
+#: params are those that shape the scenario-independent layer (cached per combination).
+DEFAULT_FIELD_CASES = (
+    ((4.0,), {}, 12),
+    ((4.0,), DECEL, 8),
+    ((2.0,), {}, 8),
+    ((2.0, 4.0), {}, 10),
+    ((2.0, 4.0), DECEL, 6),
+    ((1.55,), {}, 6),  # R = 15.5: a half-integer ring
+    ((1.55,), DECEL, 4),
+)
+
+
+def default_field_scenarios() -> list[tuple[str, dict]]:
+    """The tests' fixed list of random default-field scenarios, as (id, scenario dict)."""
+    out = []
+    for kls, fixed, count in DEFAULT_FIELD_CASES:
+        for seed in range(count):
+            rng = np.random.default_rng([len(out), 2020])
+            d = random_scenario(rng, kls, fixed)
+            model = fixed.get("ball_model", "constant")
+            out.append((f"{'+'.join(map(str, kls))}-{model}-{seed}", d))
+    return out

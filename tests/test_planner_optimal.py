@@ -18,33 +18,7 @@ from hypothesis import strategies as st
 from kickplan import Field, Planner, parse_scenario
 from kickplan.planner import plan_scenario
 
-DECEL = {"ball_model": "deceleration", "deceleration": 0.5}
-
-#: (kick lengths, fixed params, number of random scenarios) on the default field.
-#: The fixed params are those that shape the scenario-independent layer, cached per set.
-CASES = [
-    ((4.0,), {}, 12),
-    ((4.0,), DECEL, 8),
-    ((2.0,), {}, 8),
-    ((2.0, 4.0), {}, 10),
-    ((2.0, 4.0), DECEL, 6),
-    ((1.55,), {}, 6),
-    ((1.55,), DECEL, 4),
-]
-
-
-def _default_field_scenarios() -> list[tuple[str, dict]]:
-    out = []
-    for kls, fixed, count in CASES:
-        for seed in range(count):
-            rng = np.random.default_rng([len(out), 2020])
-            d = ref.random_scenario(rng, kls, fixed)
-            model = fixed.get("ball_model", "constant")
-            out.append((f"{'+'.join(map(str, kls))}-{model}-{seed}", d))
-    return out
-
-
-SCENARIOS = _default_field_scenarios()
+SCENARIOS = ref.default_field_scenarios()
 
 
 @pytest.mark.parametrize("heuristic", ["admissible", "zero"])
