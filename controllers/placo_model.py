@@ -31,12 +31,27 @@ def set_joints(model: placo.RobotWrapper, q: np.ndarray) -> None:
         model.set_joint(name, float(angle))
 
 
-def gravity_feedforward(model: placo.RobotWrapper, support_frame: str) -> np.ndarray:
+def gravity_feedforward(
+    model: placo.RobotWrapper, support_frame: str | None, support_share: float = 1.0
+) -> np.ndarray:
     """Target offsets [rad] that let position servos hold the model's pose against gravity.
 
     A position servo only pushes in proportion to its error, so under load it
     sags by torque / kp; aiming ahead by that much cancels the static part. The
     torques are pinocchio's, with ``support_frame`` fixed to the ground.
+
+    ``support_frame=None`` means double support: the mean of the two single-support
+    solutions, so each leg carries about half the weight. ``support_share`` in
+    [0, 1] blends from that (0) to ``support_frame`` alone (1), for weight shifts.
     """
-    torques = model.static_gravity_compensation_torques_dict(support_frame)
-    return np.array([torques[n] for n in robot.JOINT_NAMES]) / KP
+
+    def single(frame: str) -> np.ndarray:
+        torques = model.static_gravity_compensation_torques_dict(frame)
+        return np.array([torques[n] for n in robot.JOINT_NAMES])
+
+    if support_frame is not None and support_share >= 1.0:
+        return single(support_frame) / KP
+    both = 0.5 * (single(robot.LEFT_FOOT) + single(robot.RIGHT_FOOT))
+    if support_frame is None:
+        return both / KP
+    return ((1.0 - support_share) * both + support_share * single(support_frame)) / KP

@@ -288,9 +288,10 @@ class WalkController:
             and pose.heading_error(target) <= self.config.heading_tolerance
         )
 
-    def _support_frame(self, traj: placo.WPGTrajectory | None, t: float) -> str:
+    def _support_frame(self, traj: placo.WPGTrajectory | None, t: float) -> str | None:
+        """The foot that carries the robot, None in double support."""
         if traj is None or traj.support_is_both(t):
-            return robot.LEFT_FOOT
+            return None
         return robot.LEFT_FOOT if traj.support_side(t) == _LEFT else robot.RIGHT_FOOT
 
     def _correct_estimate(self, side: placo.HumanoidRobot_Side) -> None:
