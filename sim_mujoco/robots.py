@@ -186,7 +186,11 @@ def attach_robot(spec, template: RobotTemplate, name: str, team: str, x: float, 
     for mat in child.materials:
         if mat.name == kc.TEAM_MATERIAL:
             mat.rgba = list(TEAM_RGBA[team])
+    root = child.body(template.root_body)
+    # The model file places its root body above its own origin; the frame alone places it here.
+    root.pos = [0.0, 0.0, 0.0]
+    root.quat = [1.0, 0.0, 0.0, 0.0]
     frame = spec.worldbody.add_frame(
         pos=[x, y, template.stand_root_height + DROP_CLEARANCE], quat=yaw_quat(heading)
     )
-    return frame.attach_body(child.body(template.root_body), f"{name}/", "")
+    return frame.attach_body(root, f"{name}/", "")

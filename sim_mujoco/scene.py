@@ -38,6 +38,8 @@ __all__ = [
 ]
 
 INITIAL_KEY = "initial"
+#: Simulated time [s] for robots to settle onto the turf before the keyframe is taken.
+SETTLE_TIME = 0.3
 #: How far geoms are searched for a touching neighbour at staging [m].
 _DISTMAX = 0.05
 
@@ -189,6 +191,26 @@ def _initial_state(model, template: RobotTemplate | None, robots, ball_xy, ball_
     return qpos, ctrl
 
 
+def _settle(model, qpos, ctrl, ball_xy, duration: float = SETTLE_TIME):
+    """Let robots and ball sink into their static contact with the turf; returns the settled qpos.
+
+    Staged from geometry, the soles start 1 mm above the turf; after settling, the
+    keyframe starts with every contact loaded (an IMU reads gravity at t = 0). The
+    ball is put back at its exact (x, y), and the caller puts the trunks back on theirs.
+    """
+    import mujoco
+
+    data = mujoco.MjData(model)
+    data.qpos[:] = qpos
+    data.ctrl[:] = ctrl
+    mujoco.mj_step(model, data, nstep=max(1, round(duration / model.opt.timestep)))
+    out = data.qpos.copy()
+    adr = model.jnt_qposadr[model.joint(names.BALL_JOINT).id]
+    out[adr : adr + 2] = ball_xy
+    out[adr + 3 : adr + 7] = [1.0, 0.0, 0.0, 0.0]
+    return out
+
+
 def _robot_geoms(model, robot: str) -> list[int]:
     prefix = f"{robot}/"
     out = []
@@ -277,6 +299,10 @@ def build_scene(scenario: Scenario, config: SceneConfig | None = None) -> Scene:
     qpos, ctrl = _initial_state(model, template, robots, scenario.ball, config.ball.radius)
     if template is not None:
         _check_clearances(model, qpos, robots, template, scenario, config.min_gap)
+    qpos = _settle(model, qpos, ctrl, scenario.ball)
+    for r in robots:  # settling may shift a trunk by millimetres; put each back on its spot
+        adr = model.jnt_qposadr[model.joint(f"{r.name}/{template.free_joint}").id]
+        qpos[adr : adr + 2] = r.position
     spec.add_key(name=INITIAL_KEY, qpos=qpos.tolist(), ctrl=ctrl.tolist(), time=0.0)
     del mujoco
     return Scene(spec=spec, scenario=scenario, config=config, robots=robots, template=template)

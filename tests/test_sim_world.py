@@ -1,0 +1,146 @@
+"""The World API: standing, state in the field frame, touches, goals, falls, instability."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+mujoco = pytest.importorskip("mujoco")
+
+from kickplan.errors import InvalidInput  # noqa: E402
+from kickplan.scenario import parse_scenario  # noqa: E402
+from sim_mujoco import BallStatus, PhysicsUnstable, UnknownRobot, World  # noqa: E402
+from sim_mujoco.runner import run_controllers  # noqa: E402
+from sim_mujoco.scene import SceneConfig  # noqa: E402
+
+pytestmark = pytest.mark.physics
+
+
+def _world(ball=(0.0, 0.0), ours=((-1.0, 0.0),), theirs=((2.0, 1.0),), **kw) -> World:
+    scenario = parse_scenario(
+        {"ball": list(ball), "teammates": [list(p) for p in ours], "opponents": [list(p) for p in theirs],
+         "kick_lengths": [4.0], **kw}
+    )
+    return World.from_scenario(scenario)
+
+
+@pytest.fixture(scope="module")
+def world():
+    return _world()
+
+
+@pytest.fixture(autouse=True)
+def _reset(request):
+    yield
+    if "world" in request.fixturenames:
+        request.getfixturevalue("world").reset()
+
+
+def test_standing_robot_stays_upright_for_5_seconds_on_the_turf(world):
+    world.run(5.0)
+    for name in world.robot_names:
+        s = world.robot_state(name)
+        assert not world.is_fallen(name)
+        assert s.tilt < 0.1
+        assert s.position[2] == pytest.approx(world.scene.template.stand_root_height, abs=0.01)
+        assert math.hypot(s.position[0] - world.placements[name].position[0],
+                          s.position[1] - world.placements[name].position[1]) < 0.02
+    np.testing.assert_allclose(world.ball_state().position[:2], (0.0, 0.0), atol=1e-6)
+    assert world.last_touch is None
+
+
+def test_robot_state_is_in_the_field_frame(world):
+    ours, theirs = world.robot_state("ours_0"), world.robot_state("theirs_0")
+    assert ours.position[:2] == pytest.approx((-1.0, 0.0), abs=1e-3)
+    assert ours.heading == pytest.approx(0.0, abs=1e-4)
+    assert abs(theirs.heading) == pytest.approx(math.pi, abs=1e-4)
+    assert world.joint_positions("ours_0").shape == (20,)
+    np.testing.assert_allclose(world.joint_positions("ours_0"), world.stand_targets(), atol=0.05)
+    assert world.robot_qpos("ours_0").shape == (27,) and world.robot_qvel("ours_0").shape == (26,)
+
+
+def test_ball_rolling_into_a_robot_records_the_touch(world):
+    world.set_ball((-0.4, 0.0), velocity=(-1.5, 0.0))
+    world.run(1.0)
+    touch = world.last_touch
+    assert touch is not None and touch.robot == "ours_0"
+    assert 0.0 < touch.first_time <= touch.time < 1.0
+
+
+def test_goal_and_out_detection(world):
+    assert world.ball_status() == BallStatus.IN_PLAY
+    world.set_ball((3.0, 0.3), velocity=(4.0, 0.0))
+    world.run(2.0)
+    assert world.ball_status() == BallStatus.GOAL_OPPONENT
+    x = world.ball_state().position[0]
+    assert 4.6 < x < 4.5 + 0.6, "the net stops the ball inside the goal"
+    world.set_ball((-3.0, 2.0), velocity=(0.0, 3.0))
+    world.run(1.5)
+    assert world.ball_status() == BallStatus.OUT
+    world.set_ball((-4.0, 0.0), velocity=(-3.0, 0.0))
+    world.run(1.0)
+    assert world.ball_status() == BallStatus.GOAL_OWN
+
+
+def test_fallen_robot_is_detected(world):
+    r = world._robot("theirs_0")
+    q = world.data.qpos
+    q[r.qpos_free + 2] = 0.12
+    q[r.qpos_free + 3 : r.qpos_free + 7] = [math.cos(0.8), math.sin(0.8), 0.0, 0.0]  # 1.6 rad roll
+    mujoco.mj_forward(world.model, world.data)
+    assert world.is_fallen("theirs_0")
+    assert world.fallen_robots() == ("theirs_0",)
+
+
+def test_non_finite_state_raises_physics_unstable(world):
+    world.data.qvel[0] = np.nan
+    with pytest.raises(PhysicsUnstable, match=r"^physics unstable at t="):
+        world.step(1)
+
+
+def test_bad_targets_and_unknown_robot(world):
+    with pytest.raises(InvalidInput, match=r"^targets: ours_0 needs 20 targets, got shape \(3,\)$"):
+        world.set_targets("ours_0", [0.0, 0.0, 0.0])
+    with pytest.raises(UnknownRobot) as exc:
+        world.robot_state("ours_7")
+    assert str(exc.value) == "robot: unknown robot 'ours_7'; the world has ours_0, theirs_0"
+
+
+def test_targets_reach_the_servos(world):
+    targets = world.stand_targets()
+    targets[18] = 0.5  # head yaw
+    world.set_targets("ours_0", targets)
+    world.run(0.5)
+    assert world.joint_positions("ours_0")[18] == pytest.approx(0.5, abs=0.02)
+
+
+def test_run_controllers_with_any_callable(world):
+    calls = []
+
+    def hold(obs):
+        calls.append(obs.time)
+        return world.stand_targets()
+
+    elapsed = run_controllers(world, {"ours_0": hold}, duration=0.2, control_period=0.02, observe=World.observe)
+    assert elapsed == pytest.approx(0.2)
+    assert len(calls) == 10
+    assert not world.is_fallen("ours_0")
+
+
+def test_observation_holds_ball_and_sensors(world):
+    obs = world.observe("ours_0")
+    assert obs.name == "ours_0" and obs.joint_positions.shape == (20,)
+    assert obs.ball.position[:2] == pytest.approx((0.0, 0.0), abs=1e-6)
+    assert obs.accelerometer[2] == pytest.approx(9.81, abs=0.5)
+    assert sum(obs.foot_touch) > 0
+
+
+def test_world_without_robots_is_a_ball_on_the_field():
+    scenario = parse_scenario({"ball": [0.0, 0.0], "teammates": [[-1.0, 0.0]], "opponents": [], "kick_lengths": [2.0]})
+    w = World.from_scenario(scenario, SceneConfig(with_robots=False))
+    assert w.robot_names == ()
+    w.set_ball(velocity=(1.0, 0.0))
+    w.run(1.0)
+    assert 0.3 < w.ball_state().position[0] < 1.0
