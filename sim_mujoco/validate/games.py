@@ -1,0 +1,169 @@
+"""The games of a run: which layouts, kick lengths and strategies, each with its own seed.
+
+A game is fully described by a :class:`GameSpec` (a plain, picklable value), so
+it can run in this process, in a worker process or as a Ray task and give the
+same result: everything random in a game draws from ``GameSpec.seed``, derived
+from the run's seed and the game's id alone (never from the order games run in).
+"""
+
+from __future__ import annotations
+
+import zlib
+from collections.abc import Sequence
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from kickplan.errors import InvalidInput
+from kickplan.scenario import Scenario, load_scenario, parse_scenario
+
+__all__ = [
+    "GameSpec",
+    "game_seed",
+    "layout_games",
+    "scenario_games",
+    "DEFAULT_LAYOUT_KINDS",
+    "DEFAULT_GAMES",
+]
+
+#: The embedded default run (``kickplan validate`` with no selection, or ``--quick``):
+#: attack layouts of the SPEC generator, seed 0.
+DEFAULT_LAYOUT_KINDS: tuple[str, ...] = ("attack",)
+DEFAULT_GAMES = 3
+
+
+def game_seed(run_seed: int, game_id: str) -> int:
+    """A 63-bit seed from the run's seed and the game id (stable across processes and machines)."""
+    ss = np.random.SeedSequence([int(run_seed) & 0xFFFFFFFF, zlib.crc32(game_id.encode())])
+    return int(ss.generate_state(1, dtype=np.uint64)[0]) >> 1
+
+
+@dataclass(frozen=True)
+class GameSpec:
+    """One game to play.
+
+    Attributes:
+        game_id: unique within the run; names its files (``games/<id>.json``,
+            ``trajectories/<id>_<kick>.csv``).
+        source: ``"attack"``/``"random"`` (a generated layout) or ``"scenario"``.
+        index: the layout's index (0 for a scenario file).
+        kick_length: the kick length asked for [m].
+        strategy: ``planning``, ``reactive``, ``forward`` or ``expert``.
+        scenario: the SPEC section 4 scenario dict the game starts from.
+        seed: the game's own seed.
+        origin: where the scenario came from (a file path, or the generator call).
+    """
+
+    game_id: str
+    source: str
+    index: int
+    kick_length: float
+    strategy: str
+    scenario: dict[str, Any]
+    seed: int
+    origin: str
+
+    def scenario_value(self) -> Scenario:
+        return parse_scenario(self.scenario)
+
+    def to_dict(self) -> dict[str, Any]:
+        return {
+            "game": self.game_id,
+            "source": self.source,
+            "index": self.index,
+            "kick_length": self.kick_length,
+            "strategy": self.strategy,
+            "seed": self.seed,
+            "origin": self.origin,
+            "scenario": self.scenario,
+        }
+
+
+def _length_tag(length: float) -> str:
+    return f"k{length:g}".replace(".", "p")
+
+
+def layout_games(
+    layouts: Sequence[str],
+    games: int,
+    kick_lengths: Sequence[float],
+    strategies: Sequence[str],
+    seed: int,
+    ball_offset: float,
+) -> list[GameSpec]:
+    """Games on the SPEC generators' layouts, chosen as ``kickplan evaluate`` chooses them.
+
+    Layout ``k`` of a kind comes from ``kickplan.game.layouts.make_layout(kind, k, seed)``,
+    the same call ``evaluate`` makes, with the physics ``ball_offset``.
+    """
+    from kickplan.game.layouts import LAYOUT_KINDS, make_layout
+
+    if games < 1:
+        raise InvalidInput("--games", f"must be >= 1, got {games}")
+    out = []
+    for kind in layouts:
+        if kind not in LAYOUT_KINDS:
+            raise InvalidInput(
+                "--layouts", f"unknown layout {kind!r}; choose {', '.join(LAYOUT_KINDS)}"
+            )
+        for length in kick_lengths:
+            for k in range(games):
+                layout = make_layout(kind, k, seed=seed, ball_offset=ball_offset)
+                scen = layout.to_scenario((length,)).to_dict()
+                for strategy in strategies:
+                    gid = f"{kind}-{k:03d}-{_length_tag(length)}-{strategy}"
+                    out.append(
+                        GameSpec(
+                            game_id=gid,
+                            source=kind,
+                            index=k,
+                            kick_length=float(length),
+                            strategy=strategy,
+                            scenario=scen,
+                            seed=game_seed(seed, gid),
+                            origin=(
+                                f"make_layout({kind!r}, {k}, seed={seed}, "
+                                f"ball_offset={ball_offset})"
+                            ),
+                        )
+                    )
+    return out
+
+
+def scenario_games(
+    paths: Sequence[str | Path],
+    kick_lengths: Sequence[float] | None,
+    strategies: Sequence[str],
+    seed: int,
+) -> list[GameSpec]:
+    """Games from scenario files (their own kick lengths unless ``kick_lengths`` is given)."""
+    out = []
+    stems: dict[str, int] = {}
+    for path in paths:
+        scen = load_scenario(path)
+        stem = Path(path).stem.replace("_", "-") or "scenario"
+        n = stems.get(stem, 0)
+        stems[stem] = n + 1
+        if n:
+            stem = f"{stem}{n}"
+        lengths = list(kick_lengths) if kick_lengths else [max(scen.kick_lengths)]
+        for length in lengths:
+            d = scen.to_dict()
+            d["kick_lengths"] = [float(length)]
+            for strategy in strategies:
+                gid = f"scenario-{stem}-{_length_tag(length)}-{strategy}"
+                out.append(
+                    GameSpec(
+                        game_id=gid,
+                        source="scenario",
+                        index=0,
+                        kick_length=float(length),
+                        strategy=strategy,
+                        scenario=d,
+                        seed=game_seed(seed, gid),
+                        origin=str(path),
+                    )
+                )
+    return out

@@ -1,0 +1,310 @@
+"""report.md and its plots, from the assembled results (matplotlib, headless)."""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+from pathlib import Path
+from typing import Any
+
+__all__ = ["write_report"]
+
+MODEL_COLOURS = ("#d03030", "#1f5fd0", "#2a9d3a", "#b05fd0", "#e08a00", "#555555")
+
+
+def _fmt(v: Any, spec: str = ".2f", none: str = "–") -> str:
+    if v is None or (isinstance(v, float) and not math.isfinite(v)):
+        return none
+    if isinstance(v, float):
+        return format(v, spec)
+    return str(v)
+
+
+def _pct(v: float | None) -> str:
+    return "–" if v is None else f"{100 * v:.0f} %"
+
+
+def _plot_time_errors(
+    records: Sequence[dict[str, Any]], models: Sequence[str], out: Path
+) -> Path | None:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, axes = plt.subplots(1, 2, figsize=(11, 4), sharey=True)
+    drawn = False
+    for ax, basis in zip(axes, ("measured", "planned")):
+        for k, name in enumerate(models):
+            colour = MODEL_COLOURS[k % len(MODEL_COLOURS)]
+            first = True
+            for rec in records:
+                for kick in rec.get("kicks", []):
+                    for e in kick.get("analysis", {}).get("time_errors", []):
+                        if e["model"] != name or e["basis"] != basis or not e.get("curve"):
+                            continue
+                        xs, ys = zip(*e["curve"])
+                        ax.plot(
+                            xs, ys, color=colour, alpha=0.5, lw=1, label=name if first else None
+                        )
+                        first = False
+                        drawn = True
+        ax.axhline(0.0, color="k", lw=0.5)
+        ax.set_xlabel("distance covered [m]")
+        ax.set_title(f"{basis} length")
+        ax.grid(alpha=0.3)
+    axes[0].set_ylabel("model time - physics time [s]")
+    axes[0].legend(loc="best", fontsize=8)
+    fig.suptitle("Time to reach each point of the ball's path: model against physics")
+    fig.tight_layout()
+    if drawn:
+        fig.savefig(out, dpi=110)
+    plt.close(fig)
+    return out if drawn else None
+
+
+def _plot_endpoints(records: Sequence[dict[str, Any]], out: Path) -> Path | None:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    from kickplan.field import DEFAULT_FIELD
+    from kickplan.plot import draw_field
+
+    fig, ax = plt.subplots(figsize=(9, 6.2))
+    draw_field(ax, DEFAULT_FIELD)
+    drawn = False
+    for rec in records:
+        for kick in rec.get("kicks", []):
+            fr, pe, rest = kick.get("from"), kick.get("planned_end"), kick.get("rest")
+            if fr is None or pe is None:
+                continue
+            ax.plot([fr[0], pe[0]], [fr[1], pe[1]], color="#ffe14d", lw=1, alpha=0.8)
+            ax.plot(pe[0], pe[1], "x", color="#ffe14d", ms=6)
+            if rest is not None:
+                ax.plot(
+                    [fr[0], rest[0]], [fr[1], rest[1]], color="white", lw=0.8, ls="--", alpha=0.8
+                )
+                ax.plot(rest[0], rest[1], "o", color="#ffa500", ms=5, mec="k", mew=0.5)
+            drawn = True
+    ax.plot([], [], "x-", color="#ffe14d", label="planned end")
+    ax.plot([], [], "o--", color="#ffa500", label="physical rest / end")
+    ax.legend(loc="lower left", fontsize=8)
+    ax.set_title("Planned kick endpoints against where the ball went")
+    ax.set_aspect("equal")
+    fig.tight_layout()
+    if drawn:
+        fig.savefig(out, dpi=110)
+    plt.close(fig)
+    return out if drawn else None
+
+
+def _plot_success(setups: Sequence[dict[str, Any]], out: Path) -> Path | None:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    import numpy as np
+
+    if not setups:
+        return None
+    labels = [f"{s['layout']} {s['kick_length']:g} m\n{s['strategy']}" for s in setups]
+    phys = [s["success_rate"] or 0.0 for s in setups]
+    twod = [s["twod_success_rate"] or 0.0 for s in setups]
+    x = np.arange(len(setups))
+    fig, ax = plt.subplots(figsize=(max(5, 1.3 * len(setups) + 2), 4))
+    ax.bar(x - 0.2, phys, 0.4, label="physics", color="#1f5fd0")
+    ax.bar(x + 0.2, twod, 0.4, label="2D simulator", color="#999999")
+    ax.set_xticks(x, labels, fontsize=8)
+    ax.set_ylim(0, 1)
+    ax.set_ylabel("success rate")
+    ax.legend()
+    ax.set_title("Success under physics and in 2D, per strategy")
+    fig.tight_layout()
+    fig.savefig(out, dpi=110)
+    plt.close(fig)
+    return out
+
+
+def write_report(root: Path, results: dict[str, Any]) -> Path:
+    """Write ``root/report.md`` and its PNGs; returns the report's path."""
+    records = results["games"]
+    summary = results["summary"]
+    run = results["run"]
+    config = run["config"]
+    lines: list[str] = []
+    if config["runner"] != "physics":
+        lines.append(
+            f"> **SYNTHETIC RUN — no physics.** Runner `{config['runner']}`: analytic ball and "
+            "straight-line robots, for testing the pipeline. None of these figures says anything "
+            "about MuJoCo."
+        )
+        lines.append("")
+    lines.append("# kickplan validate")
+    lines.append("")
+    if run.get("shortcuts"):
+        lines.append(
+            f"**Kinematic shortcuts in force: {', '.join(run['shortcuts'])}** (robots or ball "
+            "moved by hand: these games are not pure physics)."
+        )
+        lines.append("")
+    lines.append(f"- command: `{run.get('command', 'kickplan validate')}`")
+    lines.append(
+        f"- runner: `{config['runner']}`; games: {len(records)} of {run.get('games_planned')}"
+    )
+    lines.append(
+        f"- planner: heuristic `{config['heuristic']}`, ball model "
+        f"`{config['params']['ball_model']['type']}` ({config['params']['ball_model']['source']}), "
+        f"robot speed {config['params']['robot_speed']} m/s"
+    )
+    for note in run.get("notes", []):
+        lines.append(f"- {note}")
+    lines.append("")
+
+    lines.append("## Physics and 2D, per setup")
+    lines.append("")
+    lines.append(
+        "| layout | kick [m] (used) | strategy | games | errors | success physics | success 2D | "
+        "same result | time physics [s] | time 2D [s] | kicks physics | kicks 2D | possession "
+        "physics | falls/game |"
+    )
+    lines.append("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
+    for s in summary["setups"]:
+        lines.append(
+            f"| {s['layout']} | {s['kick_length']:g} ({_fmt(s['kick_length_used'], '.2f')}) | "
+            f"{s['strategy']} | {s['games']} | {s['errors']} | {_pct(s['success_rate'])} | "
+            f"{_pct(s['twod_success_rate'])} | {s['agree']}/{s['games']} | "
+            f"{_fmt(s['time_s'], '.1f')} | "
+            f"{_fmt(s['twod_time_s'], '.1f')} | {_fmt(s['kicks'], '.1f')} | "
+            f"{_fmt(s['twod_kicks'], '.1f')} | {_pct(s['possession'])} | "
+            f"{_fmt(s['falls'], '.2f')} |"
+        )
+    lines.append("")
+    lines.append(
+        "Outcomes (outcome/cause): " + ", ".join(f"{k}: {v}" for k, v in summary["causes"].items())
+    )
+    lines.append("")
+
+    lines.append("## Per game")
+    lines.append("")
+    lines.append(
+        "| game | outcome | cause | time [s] | kicks | possession | falls | 2D outcome | wall [s] |"
+    )
+    lines.append("|---|---|---|---|---|---|---|---|---|")
+    for r in records:
+        t = r.get("twod") or {}
+        lines.append(
+            f"| {r['game']} | {r['outcome']} | {r.get('cause')} | {_fmt(r.get('time_s'), '.1f')} | "
+            f"{len(r.get('kicks', []))} | {_pct(r.get('possession'))} | "
+            f"{len(r.get('falls', []))} | "
+            f"{t.get('outcome', '–')}/{t.get('cause', '–')} | {_fmt(r.get('wall_s'), '.1f')} |"
+        )
+    errs = [r for r in records if r.get("outcome") == "error"]
+    if errs:
+        lines.append("")
+        lines.append("Errors:")
+        lines.append("")
+        for r in errs:
+            lines.append(
+                f"- `{r['game']}`: {r.get('cause')}: "
+                f"{(str(r.get('error', '')).splitlines() or [''])[0][:300]}"
+            )
+    lines.append("")
+
+    lines.append("## Ball timing: model against physics")
+    lines.append("")
+    lines.append(
+        "Error = model time - physics time to reach a point of the ball's path (positive: the "
+        "model is late). *measured* (kicks that came to rest): the model is given the distance "
+        "the ball really covered; "
+        "*planned*: the planned edge (includes the kick's length error; points never reached are "
+        "left out). RMSE over every sample while the ball moves, averaged over kicks."
+    )
+    lines.append("")
+    lines.append(
+        "| model | basis | kicks | err 25 % | err 50 % | err 75 % | err 100 % | mean RMSE [s] |"
+    )
+    lines.append("|---|---|---|---|---|---|---|---|")
+    for _key, s in summary["time_errors"].items():
+        ea = s["error_at"]
+        cells = [
+            f"{_fmt(ea[p]['mean'], '+.2f')} (\\|{_fmt(ea[p]['mean_abs'], '.2f')}\\|)"
+            if p in ea
+            else "–"
+            for p in ("25%", "50%", "75%", "100%")
+        ]
+        lines.append(
+            f"| {s['model']} | {s['basis']} | {s['kicks']} | "
+            + " | ".join(cells)
+            + f" | {_fmt(s['rmse_mean'], '.3f')} |"
+        )
+    lines.append("")
+    lines.append("Cells: mean signed error [s] (mean absolute error).")
+    lines.append("")
+    models = [m["name"] for m in summary["models"]]
+    lines.append(
+        "Models: "
+        + "; ".join(
+            f"`{m['name']}` = {m['type']} "
+            + ", ".join(
+                f"{k} {v:g}" for k, v in m.items() if k in ("ball_speed", "deceleration", "drag")
+            )
+            for m in summary["models"]
+        )
+    )
+    lines.append("")
+
+    reach = summary["reach"]
+    lines.append("## Who reaches the ball first: 2D prediction against physics")
+    lines.append("")
+    lines.append(
+        "For every kick, the 2D rule (straight-line walkers at the robot speed, reach "
+        f"{config['reach']} m, goalkeeper on its line, ties to us) is applied from the robots' "
+        "positions at the kick's contact with the ball moving as each model says, and with the "
+        "ball's physical path (`physics_ball`, which isolates the walking model's share)."
+    )
+    lines.append("")
+    lines.append("| ball path | kicks | wrong first team | wrong interception call |")
+    lines.append("|---|---|---|---|")
+    for name, s in reach["models"].items():
+        lines.append(
+            f"| {name} | {s['kicks']} | {s['disagree']} ({_pct(s['disagree_rate'])}) | "
+            f"{s['interception_disagree']} ({_pct(s['interception_disagree_rate'])}) |"
+        )
+    lines.append("")
+    ae, ee = summary["approach_error_s"], summary["endpoint_error_m"]
+    lines.append("## Walking and kicking")
+    lines.append("")
+    lines.append(
+        f"- approach time, physics - planner's model (|kicker - ball| / robot speed): mean "
+        f"{_fmt(ae['mean'], '+.1f')} s, mean absolute {_fmt(ae['mean_abs'], '.1f')} s "
+        f"over {ae['n']} kicks"
+    )
+    lines.append(
+        f"- kick endpoint error (rest point - planned end, kicks that came to rest): mean "
+        f"{_fmt(ee['mean'], '.2f')} m, max {_fmt(ee['max'], '.2f')} m over {ee['n']} kicks"
+    )
+    lines.append("")
+
+    pics = [
+        ("time_error.png", _plot_time_errors(records, models, root / "time_error.png")),
+        ("endpoints.png", _plot_endpoints(records, root / "endpoints.png")),
+        ("success.png", _plot_success(summary["setups"], root / "success.png")),
+    ]
+    lines.append("## Plots")
+    lines.append("")
+    for name, path in pics:
+        if path is not None:
+            lines.append(f"![{name}]({name})")
+            lines.append("")
+    vids = [r for r in records if r.get("video")]
+    if vids:
+        lines.append("## Videos")
+        lines.append("")
+        for r in vids:
+            lines.append(f"- [{r['game']}]({r['video']})")
+        lines.append("")
+    path = root / "report.md"
+    path.write_text("\n".join(lines) + "\n")
+    return path
