@@ -1,0 +1,79 @@
+"""``kickplan calibrate ball``: JSON keys, recovery of the configured deceleration, --from CSV, errors."""
+
+from __future__ import annotations
+
+import json
+
+import pytest
+
+pytest.importorskip("mujoco")
+
+from kickplan.ballmodel import load_ball_model  # noqa: E402
+from kickplan.cli.main import main  # noqa: E402
+
+pytestmark = pytest.mark.physics
+
+FAST = ["--speeds", "1,2.5,4", "--directions", "1"]
+
+
+@pytest.fixture(scope="module")
+def calibration(tmp_path_factory):
+    out = tmp_path_factory.mktemp("cal")
+    import contextlib
+    import io
+
+    buf = io.StringIO()
+    with contextlib.redirect_stdout(buf):
+        code = main(["calibrate", "ball", "--json", "--out", str(out), "--seed", "1", *FAST])
+    assert code == 0
+    return out, json.loads(buf.getvalue())
+
+
+def test_json_has_the_spec_keys_and_recovers_the_deceleration(calibration):
+    _, result = calibration
+    assert result["configured_deceleration"] == 0.5
+    assert result["fitted_deceleration"] == pytest.approx(0.5, rel=0.03)
+    assert set(result["models"]) >= {"constant", "deceleration", "drag", "deceleration_drag"}
+    for m in result["models"].values():
+        assert m["errors"]["time_rmse_s"] >= 0
+    assert result["planner"]["type"] in ("deceleration", "deceleration_drag")
+    assert set(result["kicks"]) == {"2", "4"}
+    for kick in result["kicks"].values():
+        row = next(r for r in kick["by_fraction"] if r["fraction"] == 0.75)
+        assert set(row["time_predicted_s"]) >= {"constant_default_speed", "constant_best_speed_for_this_length"}
+
+
+def test_ball_model_file_loads_for_the_planner_and_plot_exists(calibration):
+    out, result = calibration
+    model = load_ball_model(out / "ball_model.json")
+    assert model.kind == result["planner"]["type"]
+    assert (out / "ball_fit.png").stat().st_size > 10_000
+    assert len(list((out / "trajectories").glob("*.csv"))) == 3 + 2
+
+
+def test_from_dir_fits_recorded_csv_trajectories(calibration, tmp_path, capsys):
+    src, result = calibration
+    assert main(["calibrate", "ball", "--from", str(src), "--out", str(tmp_path), "--json"]) == 0
+    again = json.loads(capsys.readouterr().out)
+    assert again["launches"]["source"].endswith("trajectories")
+    assert again["fitted_deceleration"] == pytest.approx(result["fitted_deceleration"], rel=0.01)
+
+
+def test_from_dir_without_trajectories_is_an_input_error(tmp_path, capsys):
+    assert main(["calibrate", "ball", "--from", str(tmp_path), "--out", str(tmp_path)]) == 2
+    assert capsys.readouterr().err == (
+        f"kickplan calibrate: error: from: no trajectories in {tmp_path / 'trajectories'} "
+        "(*.csv with header t,x,y)\n"
+    )
+
+
+@pytest.mark.parametrize(
+    ("args", "message"),
+    [
+        (["--deceleration", "0"], "deceleration: must be > 0 m/s², got 0.0"),
+        (["--speeds", "1,-2"], "speeds: every launch speed must be > 0 m/s, got '1,-2'"),
+    ],
+)
+def test_bad_options_exit_2(tmp_path, capsys, args, message):
+    assert main(["calibrate", "ball", "--out", str(tmp_path), *args]) == 2
+    assert capsys.readouterr().err == f"kickplan calibrate: error: {message}\n"
