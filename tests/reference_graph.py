@@ -419,7 +419,7 @@ def random_scenario(rng: np.random.Generator, kick_lengths, params: dict | None 
     prm = {
         "robot_speed": float(rng.uniform(0.1, 0.5)),
         "opponent_radius": float(rng.choice([0.0, rng.uniform(0.05, 0.4)])),
-        "intersect_factor": float(rng.uniform(1.0, 3.0)),
+        "intersect_factor": float(rng.uniform(0.5, 3.0)),
     }
     prm.update(params or {})
     return {
@@ -515,3 +515,64 @@ def default_field_scenarios() -> list[tuple[str, dict]]:
             model = fixed.get("ball_model", "constant")
             out.append((f"{'+'.join(map(str, kls))}-{model}-{seed}", d))
     return out
+
+
+# --------------------------------------------------------------------------------------
+# Invalid scenarios (SPEC §2 "valid positions", §4): (id, change to the SPEC example,
+# accepted names of the bad field). A change maps keys to new values; None deletes a key.
+
+INF = float("inf")
+NAN = float("nan")
+
+BAD_SCENARIOS = [
+    ("missing-ball", {"ball": None}, ("ball",)),
+    ("missing-teammates", {"teammates": None}, ("teammates",)),
+    ("missing-opponents", {"opponents": None}, ("opponents",)),
+    ("missing-kick-lengths", {"kick_lengths": None}, ("kick_lengths",)),
+    ("misspelt-opponents", {"opponents": None, "oponents": [[0.5, 0.0]]}, ("opponents", "oponents")),
+    ("misspelt-kick-lengths", {"kick_lengths": None, "kick_length": [4.0]},
+     ("kick_lengths", "kick_length")),
+    ("unknown-key", {"balls": [0.0, 0.0]}, ("balls",)),
+    ("misspelt-param", {"params": {"ball_sped": 1.0}}, ("params.ball_sped",)),
+    ("nan-ball", {"ball": [NAN, 0.2]}, ("ball",)),
+    ("inf-teammate", {"teammates": [[-3.2, 0.2], [INF, 1.5]]}, ("teammates[1]",)),
+    ("minus-inf-opponent", {"opponents": [[0.5, 0.0], [1.0, 1.0], [2.0, -INF]]}, ("opponents[2]",)),
+    ("nan-kick-length", {"kick_lengths": [NAN]}, ("kick_lengths[0]",)),
+    ("ball-beyond-goal-line", {"ball": [4.75, 0.0]}, ("ball",)),
+    ("ball-beyond-touch-line", {"ball": [0.0, -3.2]}, ("ball",)),
+    ("ball-behind-own-line", {"ball": [-4.65, 1.0]}, ("ball",)),
+    ("ball-not-a-pair", {"ball": [1.0]}, ("ball",)),
+    ("ball-not-numbers", {"ball": ["a", "b"]}, ("ball",)),
+    ("teammate-beyond-border", {"teammates": [[5.6, 0.0]]}, ("teammates[0]",)),
+    ("opponent-beyond-border", {"opponents": [[0.5, 0.0], [0.0, 4.05]]}, ("opponents[1]",)),
+    ("no-teammates", {"teammates": []}, ("teammates",)),
+    ("kick-too-short", {"kick_lengths": [0.1]}, ("kick_lengths[0]",)),
+    ("kick-too-long", {"kick_lengths": [4.0, 9.5]}, ("kick_lengths[1]",)),
+    ("kick-negative", {"kick_lengths": [-4.0]}, ("kick_lengths[0]",)),
+    ("no-kick-lengths", {"kick_lengths": []}, ("kick_lengths",)),
+    ("negative-ball-speed", {"params": {"ball_speed": -1.0}}, ("params.ball_speed",)),
+    ("zero-ball-speed", {"params": {"ball_speed": 0.0}}, ("params.ball_speed",)),
+    ("negative-robot-speed", {"params": {"robot_speed": -0.25}}, ("params.robot_speed",)),
+    ("negative-opponent-radius", {"params": {"opponent_radius": -0.2}}, ("params.opponent_radius",)),
+    ("negative-intersect-factor", {"params": {"intersect_factor": -1.0}}, ("params.intersect_factor",)),
+    ("negative-post-clearance", {"params": {"post_clearance": -0.1}}, ("params.post_clearance",)),
+    ("negative-deceleration", {"params": {"ball_model": "deceleration", "deceleration": -0.5}},
+     ("params.deceleration",)),
+    ("unknown-ball-model", {"params": {"ball_model": "drag"}}, ("params.ball_model",)),
+    ("string-speed", {"params": {"ball_speed": "fast"}}, ("params.ball_speed",)),
+    ("headings-count", {"teammate_headings": [0.0]}, ("teammate_headings",)),
+    ("goalkeeper-index", {"opponent_goalkeeper": 7}, ("opponent_goalkeeper",)),
+]
+
+
+def bad_scenario(change: dict, base: dict) -> dict:
+    """``base`` with ``change`` applied (a value None deletes the key)."""
+    import copy
+
+    d = copy.deepcopy(base)
+    for key, value in change.items():
+        if value is None:
+            d.pop(key, None)
+        else:
+            d[key] = copy.deepcopy(value)
+    return d
