@@ -42,6 +42,8 @@ __all__ = [
 
 #: Fractions of the kick length at which times are compared.
 FRACTIONS = np.round(np.arange(0.05, 0.951, 0.05), 2)
+#: Smallest time-RMSE gain [s] for which the two-parameter model is preferred.
+MIN_RMSE_GAIN = 0.002
 #: Below this speed the ball counts as stopped [m/s].
 STOP_SPEED = 0.02
 
@@ -275,11 +277,13 @@ def fit_models(rolls: list[Roll]) -> dict:
 def choose_planner_model(models: dict) -> dict:
     """The best model that stops in finite time, in ``kickplan.ballmodel`` JSON form.
 
-    ``deceleration_drag`` is chosen only if it cuts the time RMSE by more than 10 %
-    over ``deceleration`` (one parameter more must pay for itself).
+    ``deceleration_drag`` is chosen only if it cuts the time RMSE of ``deceleration``
+    by more than 10 % and by more than :data:`MIN_RMSE_GAIN` (one parameter more must
+    pay for itself).
     """
     d, dd = models["deceleration"], models["deceleration_drag"]
-    if dd["drag"] > 0 and dd["errors"]["time_rmse_s"] < 0.9 * d["errors"]["time_rmse_s"]:
+    gain = d["errors"]["time_rmse_s"] - dd["errors"]["time_rmse_s"]
+    if dd["drag"] > 0 and gain > 0.1 * d["errors"]["time_rmse_s"] and gain > MIN_RMSE_GAIN:
         return {"type": "deceleration_drag", "deceleration": dd["deceleration"], "drag": dd["drag"]}
     return {"type": "deceleration", "deceleration": d["deceleration"]}
 
