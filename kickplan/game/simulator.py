@@ -56,6 +56,7 @@ OUTCOMES = ("goal", "interception", "out", "timeout")
 
 Point = tuple[float, float]
 _EPS = 1e-12
+_REACH_EPS = 1e-9  # [m]
 
 
 @dataclass(frozen=True)
@@ -252,9 +253,10 @@ class Game:
         c = self.config
         v = c.robot_speed
         d_mates = np.hypot(self.teammates[:, 0] - x, self.teammates[:, 1] - y)
-        t_mates = np.maximum(d_mates - c.reach, 0.0) / v
+        # Robots that walked up to the ball stand at reach up to rounding: count them there.
+        t_mates = np.where(d_mates <= c.reach + _REACH_EPS, 0.0, d_mates - c.reach) / v
         d_opp = np.hypot(self.opponents[:, 0] - x, self.opponents[:, 1] - y)
-        t_opp = np.maximum(d_opp - c.reach, 0.0) / v
+        t_opp = np.where(d_opp <= c.reach + _REACH_EPS, 0.0, d_opp - c.reach) / v
         gk = self.goalkeeper
         if gk is not None:
             # The keeper stays on its line: it reaches the ball only if the ball is
