@@ -7,11 +7,34 @@ This package uses placo and numpy, never MuJoCo or ``sim_mujoco``.
 
 from __future__ import annotations
 
+from .behaviours import (
+    ApproachAndKick,
+    ApproachTimeouts,
+    FallDetector,
+    Goalkeeper,
+    GoToBall,
+    GoToPose,
+    Status,
+)
 from .errors import ControllerError, KickLengthOutOfRange, KickTableError, WalkPlanningError
+from .kick import KickConfig, KickController
+from .kick_table import KickPlan, KickTable, KickTableRow
 from .observation import Observation, Pose2D, wrap_angle
 from .walk import WalkConfig, WalkController
 
 __all__ = [
+    "ApproachAndKick",
+    "ApproachTimeouts",
+    "FallDetector",
+    "Goalkeeper",
+    "GoToBall",
+    "GoToPose",
+    "Status",
+    "KickConfig",
+    "KickController",
+    "KickPlan",
+    "KickTable",
+    "KickTableRow",
     "ControllerError",
     "KickLengthOutOfRange",
     "KickTableError",

@@ -27,7 +27,7 @@ from kickplan_models.kidsize import scene_path
 
 from .kick import KickConfig, KickController
 from .kick_table import DEFAULT_KICK_TABLE, FORMAT
-from .observation import Observation, Pose2D
+from .observation import Observation, Pose2D, wrap_angle
 from .walk import WalkController
 
 __all__ = ["BallSpec", "make_pitch", "walk_ready_qpos", "KickTrial", "kick_trial", "build_table"]
@@ -153,18 +153,27 @@ def kick_trial(
     config: KickConfig | None = None,
     ball: BallSpec | None = None,
     roll_time: float = 8.0,
+    direction_rad: float = 0.0,
+    aim_bias_deg: float = 0.0,
 ) -> KickTrial:
-    """Stand in the walk pose, kick a ball placed at the kick pose (plus ``ball_offset`` [m])."""
+    """Stand in the walk pose at the kick pose of a ball, kick it, let it roll out.
+
+    The robot faces ``direction_rad`` minus the expected direction error
+    ``aim_bias_deg`` (a right-foot figure, mirrored for the left foot), as
+    :class:`~controllers.behaviours.ApproachAndKick` aims; the ball lies where
+    :meth:`KickController.kick_pose` expects it, moved by ``ball_offset`` [m] (in
+    the robot's frame). The result's direction is measured from ``direction_rad``.
+    """
     import mujoco
 
     kick = KickController(config)
-    qpos0 = walk_ready_qpos()
-    sign = 1.0 if side == "left" else -1.0
-    support_y = -sign * kick.config.feet_spacing / 2
-    ball_xy = (
-        kick.config.ball_ahead + ball_offset[0],
-        support_y + sign * kick.config.feet_spacing + ball_offset[1],
-    )
+    sign = 1.0 if side == "right" else -1.0
+    aim = direction_rad - sign * math.radians(aim_bias_deg)
+    # The ball's nominal spot is the field origin; the robot stands at its kick pose.
+    feet = kick.kick_pose((0.0, 0.0), aim, side)
+    qpos0 = walk_ready_qpos(feet)
+    c, s_ = math.cos(feet.yaw), math.sin(feet.yaw)
+    ball_xy = (c * ball_offset[0] - s_ * ball_offset[1], s_ * ball_offset[0] + c * ball_offset[1])
     ball = ball or BallSpec()
     model = make_pitch(ball_xy, ball, timestep)
     data = mujoco.MjData(model)
@@ -199,7 +208,9 @@ def kick_trial(
         peak = max(peak, float(np.linalg.norm(data.qvel[ROBOT_NV : ROBOT_NV + 2])))
     moved = data.qpos[ROBOT_NQ : ROBOT_NQ + 2] - start
     distance = float(np.linalg.norm(moved))
-    direction = math.degrees(math.atan2(moved[1], moved[0])) if distance > 1e-3 else 0.0
+    direction = 0.0
+    if distance > 1e-3:
+        direction = math.degrees(wrap_angle(math.atan2(moved[1], moved[0]) - direction_rad))
     return KickTrial(distance, direction, peak, math.degrees(max_tilt), fell, distance > 0.02)
 
 

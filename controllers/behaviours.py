@@ -1,0 +1,354 @@
+"""Game behaviours: approach-and-kick, go to the ball, go to a position, goalkeeper.
+
+Each behaviour owns a :class:`WalkController` (and the kicker a
+:class:`KickController`), takes an :class:`Observation` plus what it needs to
+know about the game (the ball's position in the field frame) at every control
+tick, and returns actuator targets. Its :attr:`status` is ``running`` until it
+ends as ``done``, ``timed_out`` (a phase ran past its limit) or ``fell`` (the
+trunk tilted past :attr:`FallDetector.max_tilt`).
+"""
+
+from __future__ import annotations
+
+import enum
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from .kick import KickController
+from .kick_table import KickTable
+from .observation import Observation, Pose2D, wrap_angle
+from .walk import WalkController
+
+__all__ = [
+    "Status",
+    "FallDetector",
+    "ApproachTimeouts",
+    "ApproachAndKick",
+    "GoToPose",
+    "GoToBall",
+    "Goalkeeper",
+]
+
+
+class Status(enum.Enum):
+    RUNNING = "running"
+    DONE = "done"
+    TIMED_OUT = "timed_out"
+    FELL = "fell"
+
+
+@dataclass(frozen=True)
+class FallDetector:
+    """The robot has fallen when its trunk tilts more than ``max_tilt`` [rad] from vertical."""
+
+    max_tilt: float = 0.8
+
+    def fallen(self, observation: Observation) -> bool:
+        return observation.trunk_tilt > self.max_tilt
+
+
+@dataclass(frozen=True)
+class ApproachTimeouts:
+    """Longest time [s] each phase of :class:`ApproachAndKick` may take."""
+
+    approach: float = 40.0
+    kick: float = 8.0
+
+
+def _bearing(a: tuple[float, float], b: tuple[float, float]) -> float:
+    return math.atan2(b[1] - a[1], b[0] - a[0])
+
+
+class _WalkingBehaviour:
+    """Shared plumbing: a walk, a target that is re-sent when it moves, fall detection."""
+
+    def __init__(self, walk: WalkController | None, fall: FallDetector | None) -> None:
+        self.walk = walk or WalkController()
+        self.fall = fall or FallDetector()
+        self.status = Status.RUNNING
+        self._hold: np.ndarray | None = None
+        self._sent: Pose2D | None = None
+
+    def _reset_walk(self, observation: Observation) -> None:
+        self.walk.reset(observation)
+        self.status = Status.RUNNING
+        self._hold = None
+        self._sent = None
+
+    def _send(
+        self, target: Pose2D, position_slack: float = 0.05, heading_slack: float = 0.08
+    ) -> None:
+        """Give the walk a new target unless it is within the slack of the last one."""
+        last = self._sent
+        if (
+            last is None
+            or last.distance(target) > position_slack
+            or last.heading_error(target) > heading_slack
+        ):
+            self.walk.set_target(target)
+            self._sent = target
+
+    def _finish(self, status: Status, targets: np.ndarray) -> np.ndarray:
+        self.status = status
+        self._hold = targets
+        return targets
+
+
+class GoToPose(_WalkingBehaviour):
+    """Walk to a fixed pose (e.g. a waiting position); done on arrival."""
+
+    def __init__(
+        self,
+        walk: WalkController | None = None,
+        timeout: float = 40.0,
+        fall: FallDetector | None = None,
+    ) -> None:
+        super().__init__(walk, fall)
+        self.timeout = timeout
+        self.target = Pose2D(0.0, 0.0, 0.0)
+        self._t0 = 0.0
+
+    def reset(self, observation: Observation, target: Pose2D) -> None:
+        self._reset_walk(observation)
+        self.target = target
+        self._t0 = observation.time
+        self._send(target)
+
+    def step(self, observation: Observation) -> np.ndarray:
+        if self.status is not Status.RUNNING and self._hold is not None:
+            return self._hold
+        q = self.walk.step(observation)
+        if self.fall.fallen(observation):
+            return self._finish(Status.FELL, q)
+        if self.walk.arrived():
+            return self._finish(Status.DONE, q)
+        if observation.time - self._t0 > self.timeout:
+            return self._finish(Status.TIMED_OUT, q)
+        return q
+
+
+class GoToBall(_WalkingBehaviour):
+    """Walk to ``stand_off`` [m] from the ball, facing it; keeps following a moving ball."""
+
+    def __init__(
+        self,
+        walk: WalkController | None = None,
+        stand_off: float = 0.35,
+        timeout: float = 40.0,
+        fall: FallDetector | None = None,
+    ) -> None:
+        super().__init__(walk, fall)
+        self.stand_off = stand_off
+        self.timeout = timeout
+        self._t0 = 0.0
+
+    def reset(self, observation: Observation) -> None:
+        self._reset_walk(observation)
+        self._t0 = observation.time
+
+    def target_for(self, robot_pose: Pose2D, ball_in_field: tuple[float, float]) -> Pose2D:
+        """Pose ``stand_off`` from the ball on the robot's side of it, facing the ball."""
+        heading = _bearing((robot_pose.x, robot_pose.y), ball_in_field)
+        return Pose2D(
+            ball_in_field[0] - self.stand_off * math.cos(heading),
+            ball_in_field[1] - self.stand_off * math.sin(heading),
+            heading,
+        )
+
+    def step(self, observation: Observation, ball_in_field: tuple[float, float]) -> np.ndarray:
+        if self.status is not Status.RUNNING and self._hold is not None:
+            return self._hold
+        if not self.walk.walking:
+            self._send(self.target_for(self.walk.measured_pose(), ball_in_field))
+        q = self.walk.step(observation)
+        if self.fall.fallen(observation):
+            return self._finish(Status.FELL, q)
+        if self.walk.arrived():
+            return self._finish(Status.DONE, q)
+        if observation.time - self._t0 > self.timeout:
+            return self._finish(Status.TIMED_OUT, q)
+        return q
+
+
+class Goalkeeper(_WalkingBehaviour):
+    """Stays on a line in front of its goal, between the ball and the goal centre.
+
+    The keeper stands at ``x = goal_x + line_offset`` (towards the field), at
+    the ``y`` where the line from the goal centre to the ball crosses that
+    line, clamped to ``±max_y``, facing the ball. It never finishes by itself
+    (status stays ``running`` unless it falls).
+
+    Args:
+        goal_x: x of our goal line [m] (-4.5 on the default field).
+        line_offset: distance [m] of the keeper's line in front of the goal line.
+        max_y: half-width [m] of the keeper's line (the posts are at ±1.3 m).
+    """
+
+    def __init__(
+        self,
+        walk: WalkController | None = None,
+        goal_x: float = -4.5,
+        line_offset: float = 0.3,
+        max_y: float = 1.0,
+        fall: FallDetector | None = None,
+    ) -> None:
+        super().__init__(walk, fall)
+        self.goal_x = goal_x
+        self.line_offset = line_offset
+        self.max_y = max_y
+
+    def reset(self, observation: Observation) -> None:
+        self._reset_walk(observation)
+
+    def target_for(self, ball_in_field: tuple[float, float]) -> Pose2D:
+        """The keeper's pose for a ball at ``ball_in_field`` [m]."""
+        side = 1.0 if self.goal_x < 0 else -1.0  # +1 when the field lies towards +x
+        x = self.goal_x + side * self.line_offset
+        dx = ball_in_field[0] - self.goal_x
+        if abs(dx) < 1e-6 or dx * side <= 0:
+            y = float(np.clip(ball_in_field[1], -self.max_y, self.max_y))
+        else:
+            y = ball_in_field[1] * self.line_offset / abs(dx)
+            y = float(np.clip(y, -self.max_y, self.max_y))
+        heading = (
+            _bearing((x, y), ball_in_field)
+            if math.hypot(dx, ball_in_field[1]) > 0.3
+            else (0.0 if side > 0 else math.pi)
+        )
+        return Pose2D(x, y, wrap_angle(heading))
+
+    def step(self, observation: Observation, ball_in_field: tuple[float, float]) -> np.ndarray:
+        if self.status is Status.FELL and self._hold is not None:
+            return self._hold
+        self._send(self.target_for(ball_in_field), position_slack=0.1, heading_slack=0.15)
+        q = self.walk.step(observation)
+        if self.fall.fallen(observation):
+            return self._finish(Status.FELL, q)
+        return q
+
+
+class ApproachAndKick(_WalkingBehaviour):
+    """Walk behind the ball, aligned with the kick direction, then kick.
+
+    The kick pose puts the kicking foot ``KickConfig.ball_ahead`` behind the
+    ball, the robot heading along the kick direction corrected by the kick's
+    measured mean direction error. A robot on the wrong side of the ball goes
+    round it through a waypoint beside the ball first. Phases: ``approach``,
+    ``kick``, then ``done``; :attr:`status` as the module says.
+
+    The kick strength comes from ``length`` through the kick table, or directly
+    from ``strength``.
+    """
+
+    def __init__(
+        self,
+        walk: WalkController | None = None,
+        kick: KickController | None = None,
+        table: KickTable | None = None,
+        timeouts: ApproachTimeouts | None = None,
+        fall: FallDetector | None = None,
+        detour_clearance: float = 0.45,
+    ) -> None:
+        super().__init__(walk, fall)
+        self.kick = kick or KickController()
+        self.table = table
+        self.timeouts = timeouts or ApproachTimeouts()
+        self.detour_clearance = detour_clearance
+        self.phase = "done"
+        self.side = "right"
+        self.strength = 1.0
+        self.direction_rad = 0.0
+        self._aim = 0.0
+        self._phase_t0 = 0.0
+        self._ball = (0.0, 0.0)
+
+    def reset(
+        self,
+        observation: Observation,
+        ball_in_field: tuple[float, float],
+        direction_rad: float,
+        length: float | None = None,
+        strength: float | None = None,
+        side: str | None = None,
+    ) -> None:
+        """Start: kick the ball at ``ball_in_field`` along ``direction_rad``.
+
+        Raises:
+            KickLengthOutOfRange: ``length`` is outside the kick table.
+        """
+        self._reset_walk(observation)
+        bias_deg = 0.0
+        if length is not None:
+            table = self.table or KickTable.load()
+            plan = table.plan(length)
+            self.strength, bias_deg = plan.strength, plan.direction_mean_deg
+        else:
+            self.strength = 1.0 if strength is None else strength
+        self.direction_rad = direction_rad
+        self._ball = (float(ball_in_field[0]), float(ball_in_field[1]))
+        pose = self.walk.measured_pose()
+        self.side = side or self._closer_side(pose)
+        # The table's direction error is for a right-foot kick; the left one mirrors it.
+        bias = math.radians(bias_deg) * (1.0 if self.side == "right" else -1.0)
+        self._aim = wrap_angle(direction_rad - bias)
+        self.phase = "approach"
+        self._phase_t0 = observation.time
+
+    def kick_pose(self) -> Pose2D:
+        """Feet-centre pose [m, rad] the approach walks to."""
+        return self.kick.kick_pose(self._ball, self._aim, self.side)
+
+    def _closer_side(self, pose: Pose2D) -> str:
+        return min(
+            ("right", "left"),
+            key=lambda s: self.kick.kick_pose(self._ball, self._aim, s).distance(pose),
+        )
+
+    def _approach_target(self, pose: Pose2D) -> Pose2D:
+        goal = self.kick_pose()
+        bx, by = self._ball
+        ux, uy = math.cos(self._aim), math.sin(self._aim)
+        ahead = (pose.x - bx) * ux + (pose.y - by) * uy  # robot's position along the kick
+        if ahead < -0.15:
+            return goal
+        # On the wrong side of the ball: pass beside it, on the robot's side.
+        lateral = -(pose.x - bx) * uy + (pose.y - by) * ux
+        s = 1.0 if lateral >= 0 else -1.0
+        c = self.detour_clearance
+        return Pose2D(bx - 0.2 * ux - s * c * uy, by - 0.2 * uy + s * c * ux, self._aim)
+
+    def step(
+        self, observation: Observation, ball_in_field: tuple[float, float] | None = None
+    ) -> np.ndarray:
+        if self.status is not Status.RUNNING and self._hold is not None:
+            return self._hold
+        if ball_in_field is not None and self.phase == "approach":
+            moved = math.hypot(ball_in_field[0] - self._ball[0], ball_in_field[1] - self._ball[1])
+            if moved > 0.05:
+                self._ball = (float(ball_in_field[0]), float(ball_in_field[1]))
+        elapsed = observation.time - self._phase_t0
+        if self.phase == "approach":
+            pose = self.walk.measured_pose()
+            if not self.walk.walking:
+                self._send(self._approach_target(pose), position_slack=0.01, heading_slack=0.02)
+            q = self.walk.step(observation)
+            if self.fall.fallen(observation):
+                return self._finish(Status.FELL, q)
+            if self.walk.arrived() and self._sent == self.kick_pose():
+                self.kick.reset(observation, self.side, self.strength)
+                self.phase = "kick"
+                self._phase_t0 = observation.time
+            elif elapsed > self.timeouts.approach:
+                return self._finish(Status.TIMED_OUT, q)
+            return q
+        q = self.kick.step(observation)
+        if self.fall.fallen(observation):
+            return self._finish(Status.FELL, q)
+        if self.kick.done:
+            self.phase = "done"
+            return self._finish(Status.DONE, q)
+        if elapsed > self.timeouts.kick:
+            return self._finish(Status.TIMED_OUT, q)
+        return q

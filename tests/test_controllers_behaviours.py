@@ -1,0 +1,230 @@
+"""Behaviour state machines: transitions, timeouts, falls; one approach in physics."""
+
+from __future__ import annotations
+
+import math
+
+import mujoco
+import numpy as np
+import pytest
+
+from controllers import (
+    ApproachAndKick,
+    ApproachTimeouts,
+    Goalkeeper,
+    GoToBall,
+    GoToPose,
+    KickLengthOutOfRange,
+    Observation,
+    Pose2D,
+    Status,
+    WalkController,
+)
+from controllers.calibration import ROBOT_NQ, ROBOT_NV, make_pitch, walk_ready_qpos
+
+UPRIGHT = (1.0, 0.0, 0.0, 0.0)
+FALLEN = (math.cos(0.6), math.sin(0.6), 0.0, 0.0)  # 1.2 rad of roll
+
+
+def _obs(t: float, quat=UPRIGHT) -> Observation:
+    return Observation(
+        t, np.zeros(20), np.zeros(20), np.array([0, 0, 0.34]), np.array(quat), np.zeros(3)
+    )
+
+
+class FakeWalk:
+    """Stands at ``pose``; arrives ``ticks_to_arrive`` steps after each new target."""
+
+    def __init__(self, ticks_to_arrive: int = 3, pose: Pose2D | None = None) -> None:
+        self.ticks_to_arrive = ticks_to_arrive
+        self.pose = pose or Pose2D(0.0, 0.0, 0.0)
+        self.target: Pose2D | None = None
+        self.targets: list[Pose2D] = []
+        self._left = 0
+
+    def reset(self, observation) -> None:
+        self.target = None
+
+    def set_target(self, target) -> None:
+        self.target = target
+        self.targets.append(target)
+        self._left = self.ticks_to_arrive
+
+    @property
+    def walking(self) -> bool:
+        return self.target is not None and self._left > 0
+
+    def measured_pose(self) -> Pose2D:
+        return self.pose
+
+    def arrived(self) -> bool:
+        return self.target is not None and self._left <= 0
+
+    def step(self, observation) -> np.ndarray:
+        if self._left > 0:
+            self._left -= 1
+            if self._left == 0:
+                self.pose = self.target
+        return np.zeros(20)
+
+
+class FakeKick:
+    def __init__(self, ticks: int = 4) -> None:
+        self.ticks = ticks
+        self.left = -1
+        self.calls: list[tuple[str, float]] = []
+
+    def kick_pose(self, ball, direction, side) -> Pose2D:
+        off = -0.07 if side == "right" else 0.07
+        return Pose2D(ball[0], ball[1], direction).compose(Pose2D(-0.3, -off, 0.0))
+
+    def reset(self, observation, side, strength) -> None:
+        self.calls.append((side, strength))
+        self.left = self.ticks
+
+    @property
+    def done(self) -> bool:
+        return self.left == 0
+
+    def step(self, observation) -> np.ndarray:
+        self.left = max(0, self.left - 1)
+        return np.ones(20)
+
+
+def _run(behaviour, *args, ticks: int = 100, dt: float = 0.1, quat=UPRIGHT):
+    for k in range(ticks):
+        behaviour.step(_obs(k * dt, quat), *args)
+        if behaviour.status is not Status.RUNNING:
+            return k
+    return ticks
+
+
+def test_approach_then_kick_then_done() -> None:
+    walk, kick = FakeWalk(), FakeKick()
+    b = ApproachAndKick(walk, kick)
+    b.reset(_obs(0.0), (1.0, 0.0), 0.0, strength=0.8)
+    assert b.phase == "approach"
+    _run(b, (1.0, 0.0))
+    assert b.status is Status.DONE and b.phase == "done"
+    assert kick.calls == [(b.side, 0.8)]
+    assert walk.targets[-1] == b.kick_pose()
+
+
+def test_a_robot_in_front_of_the_ball_goes_round_it() -> None:
+    walk = FakeWalk(pose=Pose2D(1.6, 0.1, math.pi))
+    b = ApproachAndKick(walk, FakeKick())
+    b.reset(_obs(0.0), (1.0, 0.0), 0.0, strength=1.0)
+    _run(b, (1.0, 0.0))
+    assert b.status is Status.DONE
+    detour, final = walk.targets[0], walk.targets[-1]
+    assert detour.y > 0.3  # passes on the robot's side (+y), clear of the ball
+    assert final == b.kick_pose()
+
+
+def test_the_approach_times_out() -> None:
+    b = ApproachAndKick(
+        FakeWalk(ticks_to_arrive=10**6), FakeKick(), timeouts=ApproachTimeouts(approach=2.0)
+    )
+    b.reset(_obs(0.0), (1.0, 0.0), 0.0, strength=1.0)
+    k = _run(b, (1.0, 0.0))
+    assert b.status is Status.TIMED_OUT and b.phase == "approach"
+    assert k == pytest.approx(21, abs=1)
+
+
+def test_the_kick_times_out() -> None:
+    b = ApproachAndKick(FakeWalk(), FakeKick(ticks=10**6), timeouts=ApproachTimeouts(kick=1.0))
+    b.reset(_obs(0.0), (1.0, 0.0), 0.0, strength=1.0)
+    _run(b, (1.0, 0.0))
+    assert b.status is Status.TIMED_OUT and b.phase == "kick"
+
+
+def test_a_fall_ends_the_behaviour_and_targets_are_held() -> None:
+    b = ApproachAndKick(FakeWalk(), FakeKick())
+    b.reset(_obs(0.0), (1.0, 0.0), 0.0, strength=1.0)
+    _run(b, (1.0, 0.0), quat=FALLEN)
+    assert b.status is Status.FELL
+    held = b.step(_obs(99.0), (1.0, 0.0))
+    assert np.array_equal(held, b.step(_obs(100.0), (1.0, 0.0)))
+
+
+def test_the_length_is_mapped_through_the_kick_table() -> None:
+    kick = FakeKick()
+    b = ApproachAndKick(FakeWalk(), kick)
+    b.reset(_obs(0.0), (1.0, 0.0), 0.0, length=2.0)
+    assert 0.5 < b.strength <= 1.0
+    with pytest.raises(KickLengthOutOfRange):
+        b.reset(_obs(0.0), (1.0, 0.0), 0.0, length=9.0)
+
+
+def test_go_to_pose_and_go_to_ball() -> None:
+    g = GoToPose(FakeWalk(), timeout=5.0)
+    g.reset(_obs(0.0), Pose2D(1.0, 1.0, 0.0))
+    _run(g)
+    assert g.status is Status.DONE
+    walk = FakeWalk()
+    b = GoToBall(walk, stand_off=0.4)
+    b.reset(_obs(0.0))
+    _run(b, (2.0, 0.0))
+    assert b.status is Status.DONE
+    assert walk.pose.x == pytest.approx(1.6) and walk.pose.yaw == pytest.approx(0.0)
+    slow = GoToPose(FakeWalk(ticks_to_arrive=10**6), timeout=1.0)
+    slow.reset(_obs(0.0), Pose2D(1.0, 1.0, 0.0))
+    _run(slow)
+    assert slow.status is Status.TIMED_OUT
+
+
+@pytest.mark.parametrize(
+    ("ball", "expected_y"),
+    [((0.0, 0.0), 0.0), ((-3.5, 1.0), 0.3), ((-4.2, 2.5), 1.0), ((-2.5, -8.0), -1.0)],
+)
+def test_goalkeeper_stays_on_its_line_between_ball_and_goal(ball, expected_y) -> None:
+    keeper = Goalkeeper(FakeWalk(), goal_x=-4.5, line_offset=0.3, max_y=1.0)
+    target = keeper.target_for(ball)
+    assert target.x == pytest.approx(-4.2)
+    assert target.y == pytest.approx(expected_y)
+    if ball[0] > -4.0:
+        assert (
+            target.heading_error(Pose2D(0, 0, math.atan2(ball[1] - target.y, ball[0] - target.x)))
+            < 1e-9
+        )
+
+
+def test_goalkeeper_follows_the_ball_and_never_finishes() -> None:
+    walk = FakeWalk()
+    keeper = Goalkeeper(walk)
+    keeper.reset(_obs(0.0))
+    _run(keeper, (-3.0, 1.5), ticks=10)
+    _run(keeper, (-3.0, -1.5), ticks=10)
+    assert keeper.status is Status.RUNNING
+    assert [t.y > 0 for t in walk.targets] == [True, False]
+
+
+@pytest.mark.physics
+@pytest.mark.parametrize("heading", [0.0, 2.5])
+def test_approach_reaches_the_kick_pose_in_physics(heading: float) -> None:
+    """From 1 m away and a given heading, stand at the kick pose within 5 cm and 5°."""
+    ball = (1.0, 0.0)
+    model = make_pitch(ball)
+    data = mujoco.MjData(model)
+    data.qpos[:ROBOT_NQ] = walk_ready_qpos(Pose2D(0.0, 0.0, heading))
+    data.qpos[ROBOT_NQ : ROBOT_NQ + 3] = [*ball, 0.1]
+    data.qpos[ROBOT_NQ + 3] = 1.0
+    data.ctrl[:] = data.qpos[7:ROBOT_NQ]
+    walk = WalkController()
+    b = ApproachAndKick(walk, FakeKick(ticks=1))
+
+    def observe() -> Observation:
+        return Observation.from_free_joint_state(
+            data.time, data.qpos[:ROBOT_NQ], data.qvel[:ROBOT_NV]
+        )
+
+    b.reset(observe(), ball, direction_rad=0.5, strength=1.0)
+    substeps = round(walk.config.control_dt / model.opt.timestep)
+    while b.phase == "approach" and data.time < 25.0:
+        data.ctrl[:] = b.step(observe(), ball)
+        mujoco.mj_step(model, data, nstep=substeps)
+    assert b.phase != "approach", b.status
+    pose, goal = walk.measured_pose(), b.kick_pose()
+    assert pose.distance(goal) < 0.05
+    assert math.degrees(pose.heading_error(goal)) < 5.0
+    assert np.linalg.norm(data.qpos[ROBOT_NQ : ROBOT_NQ + 2] - ball) < 0.02  # ball untouched
