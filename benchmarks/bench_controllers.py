@@ -1,0 +1,97 @@
+"""Controller cost per robot per control tick over a walk-and-kick episode.
+
+Run: ``python benchmarks/bench_controllers.py [--episodes N] [--seed S]``.
+Each episode starts the robot 1 m from the ball at a random bearing and
+heading, approaches the kick pose of a 2 m kick along +x and kicks, in MuJoCo.
+Only the controller's ``step`` is timed (the physics is not); the figures are
+the median, 90th percentile and maximum over all ticks, plus the median per
+phase. Prints one JSON line with ``--json``.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import statistics
+import time
+
+import mujoco
+import numpy as np
+
+from controllers import ApproachAndKick, Observation, Pose2D, Status, WalkController
+from controllers.calibration import ROBOT_NQ, ROBOT_NV, make_pitch, walk_ready_qpos
+
+
+def episode(rng: np.random.Generator) -> tuple[dict[str, list[float]], Status, float]:
+    ball = (0.0, 0.0)
+    bearing = rng.uniform(-math.pi, math.pi)
+    start = Pose2D(math.cos(bearing), math.sin(bearing), rng.uniform(-math.pi, math.pi))
+    model = make_pitch(ball)
+    data = mujoco.MjData(model)
+    data.qpos[:ROBOT_NQ] = walk_ready_qpos(start)
+    data.qpos[ROBOT_NQ : ROBOT_NQ + 3] = [*ball, 0.1]
+    data.qpos[ROBOT_NQ + 3] = 1.0
+    data.ctrl[:] = data.qpos[7:ROBOT_NQ]
+    walk = WalkController()
+    behaviour = ApproachAndKick(walk)
+
+    def observe() -> Observation:
+        return Observation.from_free_joint_state(
+            data.time, data.qpos[:ROBOT_NQ], data.qvel[:ROBOT_NV]
+        )
+
+    behaviour.reset(observe(), ball, direction_rad=0.0, length=2.0)
+    substeps = round(walk.config.control_dt / model.opt.timestep)
+    ticks: dict[str, list[float]] = {"approach": [], "kick": []}
+    while behaviour.status is Status.RUNNING and data.time < 60.0:
+        obs = observe()
+        phase = behaviour.phase
+        t0 = time.perf_counter()
+        data.ctrl[:] = behaviour.step(obs, ball)
+        ticks.setdefault(phase, []).append(time.perf_counter() - t0)
+        mujoco.mj_step(model, data, nstep=substeps)
+    return ticks, behaviour.status, data.time
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--episodes", type=int, default=3)
+    parser.add_argument("--seed", type=int, default=0)
+    parser.add_argument("--json", action="store_true")
+    args = parser.parse_args()
+    rng = np.random.default_rng(args.seed)
+    all_ticks: list[float] = []
+    per_phase: dict[str, list[float]] = {}
+    outcomes = []
+    for _ in range(args.episodes):
+        ticks, status, sim_time = episode(rng)
+        outcomes.append({"status": status.value, "sim_time_s": round(sim_time, 2)})
+        for phase, values in ticks.items():
+            per_phase.setdefault(phase, []).extend(values)
+            all_ticks.extend(values)
+    ms = np.array(all_ticks) * 1e3
+    result = {
+        "ticks": int(ms.size),
+        "median_ms": round(float(np.median(ms)), 4),
+        "p90_ms": round(float(np.percentile(ms, 90)), 4),
+        "max_ms": round(float(ms.max()), 3),
+        "mean_ms": round(float(ms.mean()), 4),
+        "median_ms_by_phase": {
+            p: round(statistics.median(v) * 1e3, 4) for p, v in per_phase.items() if v
+        },
+        "episodes": outcomes,
+    }
+    if args.json:
+        print(json.dumps(result))
+        return
+    print(f"controller step per robot per tick over {result['ticks']} ticks:")
+    print(
+        f"  median {result['median_ms']} ms, p90 {result['p90_ms']} ms, max {result['max_ms']} ms"
+    )
+    print(f"  by phase (median): {result['median_ms_by_phase']}")
+    print(f"  episodes: {outcomes}")
+
+
+if __name__ == "__main__":
+    main()
