@@ -21,7 +21,6 @@ from __future__ import annotations
 
 import json
 import math
-from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -185,15 +184,3 @@ def default_table_path(kick_length: float) -> Path | None:
 
     p = data_path(default_table_name(kick_length))
     return p if p.exists() else None
-
-
-def rows_from_ranking(
-    orientations: Sequence[Sequence[float]], scores: Sequence[Sequence[float]], kick_name: str
-) -> list[tuple[int, int, str, float, float, float]]:
-    """Rows for a dense lattice: ``orientations[ix][iy]`` and ``scores[ix][iy]`` best first."""
-    rows = []
-    for ix, (o_col, s_col) in enumerate(zip(orientations, scores)):
-        for iy, (os_, ss) in enumerate(zip(o_col, s_col)):
-            for o, s in zip(os_, ss):
-                rows.append((ix, iy, kick_name, float(o), 0.0, float(s)))
-    return rows

@@ -194,7 +194,9 @@ def _draw_game(
     f = cfg.game.field
     draw_field(ax, f)
     first = states[0]
-    draw_robots(ax, first.ball, first.teammates, first.opponents, cfg.game.opponent_radius)
+    draw_robots(
+        ax, first.ball, first.teammates.tolist(), first.opponents.tolist(), cfg.game.opponent_radius
+    )
     # Robot tracks: positions before each kick and at the end.
     mates = np.array([s.teammates for s in states] + [game.teammates])
     opps = np.array([s.opponents for s in states] + [game.opponents])
@@ -229,8 +231,12 @@ def _draw_game(
         )
         ax.annotate(
             str(n),
-            ((x0 + x1) / 2, (y0 + y1) / 2),
-            xytext=(0, 6),
+            # Staggered along the kick, so kicks back and forth over one line label apart.
+            (
+                x0 + (x1 - x0) * (0.2 + 0.15 * ((n - 1) % 3)),
+                y0 + (y1 - y0) * (0.2 + 0.15 * ((n - 1) % 3)),
+            ),
+            xytext=(0, 0),
             textcoords="offset points",
             color="black",
             fontsize=8,

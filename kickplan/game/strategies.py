@@ -18,6 +18,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable
+from typing import Any, cast
 
 import numpy as np
 
@@ -89,7 +90,8 @@ class PlanningPolicy:
         self.fallback = ForwardPolicy(kick_length, field)
 
     def __call__(self, state: GameState) -> tuple[float, float]:
-        plan = self.planner.plan(state.ball, state.teammates, state.opponents)
+        # The planner reads any (n, 2) array-like.
+        plan = self.planner.plan(state.ball, cast(Any, state.teammates), cast(Any, state.opponents))
         if not plan.ok:
             return self.fallback(state)
         first = plan.kicks[0]
