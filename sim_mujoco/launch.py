@@ -97,6 +97,10 @@ def run_launches(
     turf = turf or TurfConfig()
     ball = ball or BallConfig()
     spec = ball_only_spec(SceneConfig(ball=ball, turf=turf, with_robots=False), field, timestep)
+    # Lines and stripes are drawn only; without them each step is about 1.7x faster.
+    for geom in list(spec.geoms):
+        if geom.contype == 0 and geom.conaffinity == 0:
+            spec.delete(geom)
     model = spec.compile()
     data = mujoco.MjData(model)
     if duration is None:

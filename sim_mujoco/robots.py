@@ -29,6 +29,8 @@ __all__ = [
 
 #: Colour of each team's ``team`` material: ours blue, theirs red.
 TEAM_RGBA = {"ours": (0.15, 0.35, 0.85, 1.0), "theirs": (0.85, 0.15, 0.15, 1.0)}
+#: Added to the measured reach of a robot's geoms [m] (arms raised, feet swung).
+REACH_MARGIN = 0.15
 #: The stand pose is staged this far above the turf [m] so the soles settle
 #: onto it instead of starting in penetration.
 DROP_CLEARANCE = 0.001
@@ -62,6 +64,9 @@ class RobotTemplate:
         footprint: (x_min, x_max, y_min, y_max) of every collision geom's box in
             the root frame, projected onto the ground, in the stand pose [m].
         timestep: the physics step the robot model was tuned for [s].
+        reach: a bound on the distance of any collision geom from the root body's
+            origin in any pose [m]: the farthest box corner in the stand pose or
+            with the legs straight, plus :data:`REACH_MARGIN`.
     """
 
     path: Path
@@ -73,6 +78,7 @@ class RobotTemplate:
     stand_root_height: float
     footprint: tuple[float, float, float, float]
     timestep: float
+    reach: float
 
     def load_spec(self):
         """A fresh spec of the model (attachable once)."""
@@ -139,6 +145,12 @@ def _measure(path: Path) -> RobotTemplate:
     )
     # The sole boxes are exact, so the lowest corner is the sole; stand on it.
     height = float(-corners[2].min())
+    reach = float(np.linalg.norm(corners, axis=0).max())
+    for a in range(model.nu):  # straight legs reach farthest down
+        data.qpos[model.jnt_qposadr[model.actuator_trnid[a, 0]]] = 0.0
+    mujoco.mj_kinematics(model, data)
+    straight = np.concatenate([_geom_corners(model, data, g) for g in colliding], axis=1)
+    reach = max(reach, float(np.linalg.norm(straight, axis=0).max())) + REACH_MARGIN
     timestep = _model_timestep(path, float(model.opt.timestep))
     return RobotTemplate(
         path=path,
@@ -150,6 +162,7 @@ def _measure(path: Path) -> RobotTemplate:
         stand_root_height=height,
         footprint=footprint,
         timestep=timestep,
+        reach=reach,
     )
 
 

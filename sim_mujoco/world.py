@@ -22,7 +22,11 @@ from sim_mujoco.errors import PhysicsUnstable, UnknownRobot
 from sim_mujoco.scene import INITIAL_KEY, Scene, SceneConfig, build_scene
 from sim_mujoco.state import BallState, BallStatus, RobotObservation, RobotState, Touch
 
-__all__ = ["World", "WorldConfig"]
+__all__ = ["World", "WorldConfig", "MAX_LIMB_SPEED"]
+
+#: Bound on how fast any robot geom approaches the ball, trunk motion included [m/s];
+#: a kicking foot reaches 3–4 m/s. Used to skip contact scans while the ball is far.
+MAX_LIMB_SPEED = 10.0
 
 
 @dataclass(frozen=True)
@@ -33,8 +37,10 @@ class WorldConfig:
         fall_tilt: a robot whose trunk z axis leans more than this from the vertical has fallen [rad].
         fall_height_fraction: ... or whose trunk is lower than this fraction of its stand height.
         check_every_step: scan contacts for ball touches after every physics step
-            (needed: a kick's contact lasts only a few steps). False steps in C
-            batches and only sees touches at the end of each :meth:`World.step`.
+            (needed: a kick's contact lasts only a few steps). While every robot is
+            too far from the ball to touch it within k steps (bounded by the robot's
+            reach and :data:`MAX_LIMB_SPEED`), those k steps run at once in C. False
+            steps in C batches and only sees touches at the end of each :meth:`World.step`.
     """
 
     fall_tilt: float = 1.0
@@ -103,6 +109,9 @@ class World:
             for g in range(m.ngeom):
                 if m.body(int(m.geom_bodyid[g])).name.startswith(prefix):
                     self._geom_robot[g] = k
+        self._robot_bodies = np.array([self._robots[r].body for r in self.robot_names], dtype=int)
+        # No robot geom is farther than its reach from its root body in any pose.
+        self._touch_radius = (scene.template.reach if scene.template else 0.0) + self.ball_radius
         self._key = m.key(INITIAL_KEY).id if m.nkey else None
         self.reset()
 
@@ -146,9 +155,17 @@ class World:
         """
         mj, m, d = self._mj, self.model, self.data
         if self.config.check_every_step and self.robot_names:
-            for _ in range(n):
-                mj.mj_step(m, d)
+            left = n
+            while left > 0:
+                # While no robot can reach the ball within k steps, step k at once in C.
+                k = min(left, self._steps_without_touch())
+                if k > 1:
+                    mj.mj_step(m, d, nstep=k)
+                else:
+                    k = 1
+                    mj.mj_step(m, d)
                 self._update_touch()
+                left -= k
         else:
             mj.mj_step(m, d, nstep=n)
             if self.robot_names:
@@ -220,6 +237,17 @@ class World:
         return BallStatus.IN_PLAY
 
     # ---------------------------------------------------------------- touches
+    def _steps_without_touch(self) -> int:
+        """Steps during which no robot geom can possibly touch the ball (0 if one may now)."""
+        d = self.data
+        ball = d.xpos[self._ball_body]
+        gap = np.min(np.linalg.norm(d.xpos[self._robot_bodies] - ball, axis=1)) - self._touch_radius
+        if gap <= 0.0:
+            return 0
+        v_ball = float(np.linalg.norm(d.qvel[self._ball_qvel : self._ball_qvel + 3]))
+        steps = gap / ((v_ball + MAX_LIMB_SPEED) * self.timestep)
+        return int(steps) if math.isfinite(steps) else 0
+
     def _update_touch(self) -> None:
         d = self.data
         n = d.ncon
