@@ -120,11 +120,11 @@ def plot_success(summary: dict[str, Any], cfg: EvalConfig, path: str | Path) -> 
                 capsize=3,
                 linewidth=1,
             )
-            for p_, r_ in zip(pos, rate):
+            for p_, r_, h_ in zip(pos, rate, hi):
                 inside = r_ >= 8
                 ax.text(
                     p_,
-                    1.5 if inside else r_ + 1.0,
+                    1.5 if inside else h_ + 1.0,
                     f"{r_:.0f}",
                     ha="center",
                     va="bottom",
