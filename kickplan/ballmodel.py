@@ -125,10 +125,12 @@ def travel_time(
         return s / speed
     v0 = launch_speed(kind, speed, decel, drag, length)
     if kind == MODEL_DECELERATION or drag <= 0.0:
-        disc = v0 * v0 - 2.0 * decel * s
-        if disc < 0.0:
-            disc = 0.0
-        return (v0 - math.sqrt(disc)) / decel
+        # v0² - 2as written as 2a(ℓ - s): with v0 = sqrt(2aℓ) already rounded, the
+        # difference would be rounding noise at s = ℓ and its sqrt ~1e-8 s of error.
+        rest = length - s
+        if rest < 0.0:
+            rest = 0.0
+        return (v0 - math.sqrt(2.0 * decel * rest)) / decel
     # Invert s(t) by bisection + Newton on [0, t_stop]; s(t) is increasing there.
     t_stop = math.log1p(drag * v0 / decel) / drag
     if s >= length:

@@ -30,7 +30,7 @@ from kickplan.grid import Grid
 from kickplan.params import PlannerParams
 from kickplan.plan import Kick, Plan
 from kickplan.rings import Ring, kick_rings
-from kickplan.scenario import Scenario, validate_kick_lengths
+from kickplan.scenario import Scenario, validate_kick_lengths, validate_positions
 from kickplan.search import HEURISTIC_CODES, astar, segment_point_distance
 
 __all__ = ["Planner", "plan_scenario", "plan_attack", "HEURISTICS"]
@@ -38,13 +38,6 @@ __all__ = ["Planner", "plan_scenario", "plan_attack", "HEURISTICS"]
 HEURISTICS = tuple(HEURISTIC_CODES)
 
 PointLike = Sequence[float]
-
-
-def _as_xy(points: Sequence[PointLike], name: str) -> np.ndarray:
-    arr = np.asarray(points, dtype=np.float64).reshape(-1, 2) if len(points) else np.empty((0, 2))
-    if not np.all(np.isfinite(arr)):
-        raise InvalidInput(name, "coordinates must be finite")
-    return arr
 
 
 @dataclass(frozen=True)
@@ -92,13 +85,11 @@ class Planner:
         opponents: Sequence[PointLike] = (),
     ) -> Plan:
         """Plan from positions in the field frame [m]; the closest team-mate kicks first."""
-        bx, by = float(ball[0]), float(ball[1])
-        if not (math.isfinite(bx) and math.isfinite(by)):
-            raise InvalidInput("ball", "coordinates must be finite")
-        mates = _as_xy(teammates, "teammates")
-        if mates.shape[0] == 0:
-            raise InvalidInput("teammates", "at least one of our robots is needed to kick")
-        opps = _as_xy(opponents, "opponents")
+        (bx, by), mate_pts, opp_pts = validate_positions(
+            ball, teammates, opponents, self.field, self.params.cell
+        )
+        mates = np.array(mate_pts, dtype=np.float64).reshape(-1, 2)
+        opps = np.array(opp_pts, dtype=np.float64).reshape(-1, 2)
         p = self.params
         grid = self.grid
         ring = self.ring

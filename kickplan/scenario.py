@@ -13,9 +13,12 @@ from __future__ import annotations
 
 import json
 import math
+import numbers
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
+
+import numpy as np
 
 from kickplan.errors import InvalidInput, InvalidScenario
 from kickplan.field import DEFAULT_FIELD, Field
@@ -26,6 +29,7 @@ __all__ = [
     "load_scenario",
     "parse_scenario",
     "validate_kick_lengths",
+    "validate_positions",
     "MIN_KICK_LENGTH",
     "MAX_KICK_LENGTH",
 ]
@@ -39,11 +43,16 @@ _OPTIONAL = ("params", "teammate_headings", "opponent_headings", "opponent_goalk
 Point = tuple[float, float]
 
 
+def _is_number(v: Any) -> bool:
+    # numbers.Real covers numpy scalars too, so behaviour code may pass arrays.
+    return isinstance(v, numbers.Real) and not isinstance(v, bool | np.bool_)
+
+
 def _point(value: Any, name: str) -> Point:
     if (
-        not isinstance(value, list | tuple)
+        not isinstance(value, list | tuple | np.ndarray)
         or len(value) != 2
-        or any(isinstance(v, bool) or not isinstance(v, int | float) for v in value)
+        or not all(_is_number(v) for v in value)
     ):
         raise InvalidScenario(name, f"must be a pair of numbers [x, y], got {value!r}")
     x, y = float(value[0]), float(value[1])
@@ -53,9 +62,38 @@ def _point(value: Any, name: str) -> Point:
 
 
 def _points(value: Any, name: str) -> tuple[Point, ...]:
-    if not isinstance(value, list | tuple):
+    if not isinstance(value, list | tuple | np.ndarray):
         raise InvalidScenario(name, "must be a list of [x, y] pairs")
     return tuple(_point(p, f"{name}[{k}]") for k, p in enumerate(value))
+
+
+def validate_positions(
+    ball: Any, teammates: Any, opponents: Any, field: Field, cell: float
+) -> tuple[Point, tuple[Point, ...], tuple[Point, ...]]:
+    """Check SPEC section 2's valid positions; returns the points as float pairs.
+
+    The ball may be at most one cell outside the field (it clamps to the border
+    cell); robots must stand within the field and its border strip.
+    """
+    bx, by = _point(ball, "ball")
+    if not field.contains(bx, by, margin=cell):
+        raise InvalidScenario(
+            "ball",
+            f"({bx}, {by}) is more than one cell ({cell} m) outside the "
+            f"{field.length} x {field.width} m field",
+        )
+    mates = _points(teammates, "teammates")
+    if not mates:
+        raise InvalidScenario("teammates", "at least one of our robots is needed to kick")
+    opps = _points(opponents, "opponents")
+    for name, pts in (("teammates", mates), ("opponents", opps)):
+        for k, (x, y) in enumerate(pts):
+            if not field.contains(x, y, margin=field.border_strip):
+                raise InvalidScenario(
+                    f"{name}[{k}]",
+                    f"({x}, {y}) is outside the field and its {field.border_strip} m border strip",
+                )
+    return (bx, by), mates, opps
 
 
 def validate_kick_lengths(value: Any, name: str = "kick_lengths") -> tuple[float, ...]:
@@ -117,25 +155,7 @@ class Scenario:
     field: Field = DEFAULT_FIELD
 
     def __post_init__(self) -> None:
-        f = self.field
-        cell = self.params.cell
-        bx, by = _point(self.ball, "ball")
-        if not f.contains(bx, by, margin=cell):
-            raise InvalidScenario(
-                "ball",
-                f"({bx}, {by}) is more than one cell ({cell} m) outside the "
-                f"{f.length} x {f.width} m field",
-            )
-        if not self.teammates:
-            raise InvalidScenario("teammates", "at least one of our robots is needed to kick")
-        for name, pts in (("teammates", self.teammates), ("opponents", self.opponents)):
-            for k, p in enumerate(pts):
-                x, y = _point(p, f"{name}[{k}]")
-                if not f.contains(x, y, margin=f.border_strip):
-                    raise InvalidScenario(
-                        f"{name}[{k}]",
-                        f"({x}, {y}) is outside the field and its {f.border_strip} m border strip",
-                    )
+        validate_positions(self.ball, self.teammates, self.opponents, self.field, self.params.cell)
         validate_kick_lengths(list(self.kick_lengths))
         if self.opponent_goalkeeper is not None and not (
             0 <= self.opponent_goalkeeper < len(self.opponents)
