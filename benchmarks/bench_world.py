@@ -95,7 +95,10 @@ def bench_launches(repeats: int, count: int = 100, duration: float = 5.0, nthrea
         "seconds_each": duration,
         "wall_s": t,
         "steps_per_s": count * math.ceil(duration / 0.002) / t,
-        "rest_distance_range_m": [min(x.rest_distance for x in trajs), max(x.rest_distance for x in trajs)],
+        "rest_distance_range_m": [
+            min(x.rest_distance for x in trajs),
+            max(x.rest_distance for x in trajs),
+        ],
     }
 
 
@@ -114,22 +117,41 @@ def main() -> None:
         os.sched_setaffinity(0, before)
         threaded = bench_launches(args.repeats, nthread=len(before))
     if args.json:
-        print(json.dumps({"pinned": pinned, "match": match, "launches": launches,
-                          "launches_all_cores": threaded}))
+        print(
+            json.dumps(
+                {
+                    "pinned": pinned,
+                    "match": match,
+                    "launches": launches,
+                    "launches_all_cores": threaded,
+                }
+            )
+        )
         return
     print(f"one core ({pinned}); median of {args.repeats} after warm-up")
-    print(f"match scene: {match['robots']} robots + ball, dt {match['timestep']} s, nv {match['nv']}, "
-          f"{match['contacts']} contacts")
-    print(f"  World.step (touch tracking): {match['world_step_steps_per_s']:8.0f} steps/s = "
-          f"{match['world_step_x_real_time']:5.1f}x real time (target >= 20x)")
-    print(f"  raw mj_step(nstep)         : {match['mj_step_steps_per_s']:8.0f} steps/s = "
-          f"{match['mj_step_x_real_time']:5.1f}x real time")
+    print(
+        f"match scene: {match['robots']} robots + ball, dt {match['timestep']} s, "
+        f"nv {match['nv']}, "
+        f"{match['contacts']} contacts"
+    )
+    print(
+        f"  World.step (touch tracking): {match['world_step_steps_per_s']:8.0f} steps/s = "
+        f"{match['world_step_x_real_time']:5.1f}x real time (target >= 20x)"
+    )
+    print(
+        f"  raw mj_step(nstep)         : {match['mj_step_steps_per_s']:8.0f} steps/s = "
+        f"{match['mj_step_x_real_time']:5.1f}x real time"
+    )
     print(f"  fallen after the runs: {match['fallen_after_run'] or 'none'}")
-    print(f"ball launches: {launches['launches']} x {launches['seconds_each']} s in "
-          f"{launches['wall_s']:.2f} s ({launches['steps_per_s']:.0f} steps/s; target <= 2 s); rest "
-          f"{launches['rest_distance_range_m'][0]:.2f}-{launches['rest_distance_range_m'][1]:.2f} m")
+    print(
+        f"ball launches: {launches['launches']} x {launches['seconds_each']} s in "
+        f"{launches['wall_s']:.2f} s ({launches['steps_per_s']:.0f} steps/s; target <= 2 s); rest "
+        f"{launches['rest_distance_range_m'][0]:.2f}-{launches['rest_distance_range_m'][1]:.2f} m"
+    )
     if threaded is not None:
-        print(f"ball launches on {threaded['threads']} threads (unpinned): {threaded['wall_s']:.2f} s")
+        print(
+            f"ball launches on {threaded['threads']} threads (unpinned): {threaded['wall_s']:.2f} s"
+        )
 
 
 if __name__ == "__main__":

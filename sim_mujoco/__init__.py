@@ -6,7 +6,13 @@ never imports controllers (see :mod:`sim_mujoco.runner`).
 """
 
 from sim_mujoco.ball import BallConfig
-from sim_mujoco.errors import ModelFileError, PhysicsUnstable, RenderUnavailable, SceneError, UnknownRobot
+from sim_mujoco.errors import (
+    ModelFileError,
+    PhysicsUnstable,
+    RenderUnavailable,
+    SceneError,
+    UnknownRobot,
+)
 from sim_mujoco.scene import RobotPlacement, Scene, SceneConfig, build_scene
 from sim_mujoco.state import BallState, BallStatus, RobotObservation, RobotState, Touch
 from sim_mujoco.turf import TurfConfig, rolling_coefficient

@@ -77,7 +77,11 @@ class Roll:
         """First time after which the ball stays below :data:`STOP_SPEED` [s]."""
         v = self.speed()
         moving = np.nonzero(v >= STOP_SPEED)[0]
-        return float(self.t[moving[-1] + 1]) if moving.size and moving[-1] + 1 < len(self.t) else float(self.t[-1])
+        return (
+            float(self.t[moving[-1] + 1])
+            if moving.size and moving[-1] + 1 < len(self.t)
+            else float(self.t[-1])
+        )
 
     def estimated_launch_speed(self) -> float:
         """``launch_speed`` or the mean speed over the first 40 ms [m/s]."""
@@ -126,8 +130,13 @@ def rolling_deceleration(rolls: list[Roll]) -> float:
 
 
 # ----------------------------------------------------------------- model times
-def model_time(name: str, params: dict, L: float, s: np.ndarray, v0: float | None = None) -> np.ndarray:
-    """t_model(s) [s] for a kick of length ``L`` [m] (``drag`` needs its ``v0`` [m/s]; inf if unreachable)."""
+def model_time(
+    name: str, params: dict, L: float, s: np.ndarray, v0: float | None = None
+) -> np.ndarray:
+    """t_model(s) [s] for a kick of length ``L`` [m].
+
+    ``drag`` needs its launch speed ``v0`` [m/s] and gives inf where unreachable.
+    """
     s = np.asarray(s, dtype=float)
     if name == "constant":
         return s / params["ball_speed"]
@@ -141,7 +150,9 @@ def model_time(name: str, params: dict, L: float, s: np.ndarray, v0: float | Non
         with np.errstate(divide="ignore", invalid="ignore"):
             return np.where(x > 0, -np.log(np.where(x > 0, x, 1.0)) / k, np.inf)
     if name == "deceleration_drag":
-        m = BallModel(kind="deceleration_drag", deceleration=params["deceleration"], drag=params["drag"])
+        m = BallModel(
+            kind="deceleration_drag", deceleration=params["deceleration"], drag=params["drag"]
+        )
         return np.array([m.travel_time(L, float(si)) for si in s])
     raise ValueError(name)
 
@@ -206,8 +217,12 @@ def _fit_constant(samples) -> dict:
     T = np.concatenate([t for _, _, t in samples])
     speed = float(np.dot(S, S) / np.dot(S, T))
     per_params = [{"ball_speed": p["speed"]} for p in per]
-    res = {"ball_speed": speed, "speed_by_length": sorted(
-        ({"length": p["length"], "speed": p["speed"]} for p in per), key=lambda d: d["length"])}
+    res = {
+        "ball_speed": speed,
+        "speed_by_length": sorted(
+            ({"length": p["length"], "speed": p["speed"]} for p in per), key=lambda d: d["length"]
+        ),
+    }
     res["errors"] = _errors("constant", {"ball_speed": speed}, samples)
     res["errors_best_speed_per_length"] = _errors("constant", {}, samples, per_params)
     return res
@@ -218,7 +233,9 @@ def _fit_deceleration(samples) -> dict:
 
     def resid(p):
         a = p[0]
-        return np.concatenate([model_time("deceleration", {"deceleration": a}, r.rest, s) - t for r, s, t in samples])
+        return np.concatenate(
+            [model_time("deceleration", {"deceleration": a}, r.rest, s) - t for r, s, t in samples]
+        )
 
     sol = least_squares(resid, [0.5], bounds=([1e-4], [50.0]))
     params = {"deceleration": float(sol.x[0])}
@@ -248,7 +265,7 @@ def _fit_drag(samples) -> dict:
     def resid(p):
         k = p[0]
         out = []
-        for i, (r, s, t) in enumerate(samples):
+        for i, (_, s, t) in enumerate(samples):
             v0 = p[1 + i]
             out.append(v0 / k * (-np.expm1(-k * t)) - s)
         return np.concatenate(out)
@@ -288,7 +305,9 @@ def choose_planner_model(models: dict) -> dict:
     return {"type": "deceleration", "deceleration": d["deceleration"]}
 
 
-def kick_report(roll: Roll, models: dict, fractions=(0.25, 0.5, 0.75, 0.95), default_speed: float = 1.0) -> dict:
+def kick_report(
+    roll: Roll, models: dict, fractions=(0.25, 0.5, 0.75, 0.95), default_speed: float = 1.0
+) -> dict:
     """Time to reach each fraction of the kick length: simulated vs each model's prediction [s].
 
     The constant model is shown three ways: the SPEC default speed, the speed fitted

@@ -27,19 +27,44 @@ def add_parser(subparsers) -> argparse.ArgumentParser:
         help="fit ball models (constant, deceleration, drag, deceleration+drag) to simulated rolls",
         description=__doc__.split("\n\n")[0],
     )
-    p.add_argument("--out", type=Path, default=Path("ball_calibration"), metavar="DIR",
-                   help="output folder (default: ./ball_calibration)")
+    p.add_argument(
+        "--out",
+        type=Path,
+        default=Path("ball_calibration"),
+        metavar="DIR",
+        help="output folder (default: ./ball_calibration)",
+    )
     p.add_argument("--json", action="store_true", help="print the result as one JSON object")
     p.add_argument("--seed", type=int, default=0, help="seed of the launch directions (default 0)")
-    p.add_argument("--deceleration", type=float, default=0.5, metavar="A",
-                   help="turf rolling deceleration to configure [m/s²] (default 0.5)")
-    p.add_argument("--speeds", default=DEFAULT_SPEEDS, metavar="V,V,...",
-                   help=f"launch speeds [m/s] (default {DEFAULT_SPEEDS})")
-    p.add_argument("--directions", type=int, default=4, metavar="N",
-                   help="random launch directions per speed (default 4)")
+    p.add_argument(
+        "--deceleration",
+        type=float,
+        default=0.5,
+        metavar="A",
+        help="turf rolling deceleration to configure [m/s²] (default 0.5)",
+    )
+    p.add_argument(
+        "--speeds",
+        default=DEFAULT_SPEEDS,
+        metavar="V,V,...",
+        help=f"launch speeds [m/s] (default {DEFAULT_SPEEDS})",
+    )
+    p.add_argument(
+        "--directions",
+        type=int,
+        default=4,
+        metavar="N",
+        help="random launch directions per speed (default 4)",
+    )
     p.add_argument("--timestep", type=float, default=0.002, help="physics step [s] (default 0.002)")
-    p.add_argument("--from", dest="from_dir", type=Path, default=None, metavar="DIR",
-                   help="fit the rolls in DIR/trajectories/*.csv (header t,x,y) instead of simulating")
+    p.add_argument(
+        "--from",
+        dest="from_dir",
+        type=Path,
+        default=None,
+        metavar="DIR",
+        help="fit the rolls in DIR/trajectories/*.csv (header t,x,y) instead of simulating",
+    )
     p.set_defaults(func=run)
     return p
 
@@ -65,7 +90,9 @@ def read_rolls(folder: Path):
 
     files = sorted((folder / "trajectories").glob("*.csv"))
     if not files:
-        raise InvalidInput("from", f"no trajectories in {folder / 'trajectories'} (*.csv with header t,x,y)")
+        raise InvalidInput(
+            "from", f"no trajectories in {folder / 'trajectories'} (*.csv with header t,x,y)"
+        )
     rolls = []
     for f in files:
         try:
@@ -106,7 +133,8 @@ def _simulate(args, progress):
     chunks = [launches[i : i + len(speeds)] for i in range(0, len(launches), len(speeds))]
     for chunk in progress(chunks, desc="launches", unit="direction"):
         trajs += run_launches(chunk, turf=turf, timestep=args.timestep)
-    # Kicks of exactly 2 m and 4 m: launch speeds interpolated from rest(v0), refined once by the secant.
+    # Kicks of exactly 2 m and 4 m: launch speeds interpolated from rest(v0),
+    # refined once by the secant.
     rest = np.array([t.rest_distance for t in trajs[: len(speeds)]])
     v = np.array(speeds)
     order = np.argsort(rest)
@@ -117,9 +145,14 @@ def _simulate(args, progress):
         v_try2 = v_try * math.sqrt(L / t1.rest_distance)
         t2 = run_launches(plan_launches([v_try2], [0.0]), turf=turf, timestep=args.timestep)[0]
         kick_trajs[L] = t2
-    rolls = [Roll(t.t, t.distance, t.slide_end, t.launch.speed, f"v{t.launch.speed:g}_a{k}")
-             for k, t in enumerate(trajs)]
-    kicks = {L: Roll(t.t, t.distance, t.slide_end, t.launch.speed, f"kick_{L:g}m") for L, t in kick_trajs.items()}
+    rolls = [
+        Roll(t.t, t.distance, t.slide_end, t.launch.speed, f"v{t.launch.speed:g}_a{k}")
+        for k, t in enumerate(trajs)
+    ]
+    kicks = {
+        L: Roll(t.t, t.distance, t.slide_end, t.launch.speed, f"kick_{L:g}m")
+        for L, t in kick_trajs.items()
+    }
     meta = {
         "source": "simulation",
         "count": len(launches),
@@ -138,14 +171,26 @@ def _write_csvs(folder: Path, trajs) -> None:
     tdir.mkdir(parents=True, exist_ok=True)
     for k, tr in enumerate(trajs):
         rows = np.column_stack([tr.t, tr.xy])
-        np.savetxt(tdir / f"launch_{k:03d}.csv", rows, delimiter=",", header="t,x,y", comments="", fmt="%.6f")
+        np.savetxt(
+            tdir / f"launch_{k:03d}.csv",
+            rows,
+            delimiter=",",
+            header="t,x,y",
+            comments="",
+            fmt="%.6f",
+        )
 
 
 def run(args) -> int:
     from tqdm import tqdm
 
     from kickplan.errors import InvalidInput
-    from sim_mujoco.ballfit import choose_planner_model, fit_models, kick_report, rolling_deceleration
+    from sim_mujoco.ballfit import (
+        choose_planner_model,
+        fit_models,
+        kick_report,
+        rolling_deceleration,
+    )
     from sim_mujoco.ballplot import plot_fits
     from sim_mujoco.turf import TurfConfig
 
@@ -206,27 +251,41 @@ def run(args) -> int:
 
 
 def _print_summary(r: dict, out: Path) -> None:
-    print(f"configured rolling deceleration {r['configured_deceleration']:.4f} m/s², fitted "
-          f"{r['fitted_deceleration']:.4f} m/s² ({100 * r['fitted_deceleration_error_rel']:+.2f} %)")
-    print(f"{'model':<20} {'parameters':<36} {'time RMSE [s]':>14} {'max |err| [s]':>14} {'rest err [m]':>13}")
+    err = 100 * r["fitted_deceleration_error_rel"]
+    print(
+        f"configured rolling deceleration {r['configured_deceleration']:.4f} m/s², "
+        f"fitted {r['fitted_deceleration']:.4f} m/s² ({err:+.2f} %)"
+    )
+    head = ("model", "parameters", "time RMSE [s]", "max |err| [s]", "rest err [m]")
+    print(f"{head[0]:<20} {head[1]:<36} {head[2]:>14} {head[3]:>14} {head[4]:>13}")
     for name, m in r["models"].items():
-        params = ", ".join(f"{k}={m[k]:.4g}" for k in ("ball_speed", "deceleration", "drag") if k in m)
+        keys = ("ball_speed", "deceleration", "drag")
+        params = ", ".join(f"{k}={m[k]:.4g}" for k in keys if k in m)
         e = m["errors"]
-        rest = "never stops" if e["rest_error_mean_abs_m"] is None else f"{e['rest_error_mean_abs_m']:.3f}"
-        print(f"{name:<20} {params:<36} {e['time_rmse_s']:>14.4f} {e['time_max_abs_s']:>14.4f} {rest:>13}")
+        rest_err = e["rest_error_mean_abs_m"]
+        rest = "never stops" if rest_err is None else f"{rest_err:.3f}"
+        rmse, worst = e["time_rmse_s"], e["time_max_abs_s"]
+        print(f"{name:<20} {params:<36} {rmse:>14.4f} {worst:>14.4f} {rest:>13}")
     for L, k in r["kicks"].items():
         row = next(x for x in k["by_fraction"] if x["fraction"] == 0.75)
         p, e = row["time_predicted_s"], row["error_rel"]
-        print(f"{L} m kick (launch {k['launch_speed']:.2f} m/s, rest {k['length']:.3f} m): 75 % reached after "
-              f"{row['time_simulated_s']:.2f} s; constant {k['best_constant_speed']:.2f} m/s (best for this "
-              f"length) predicts {p['constant_best_speed_for_this_length']:.2f} s "
-              f"({100 * e['constant_best_speed_for_this_length']:+.0f} %), constant "
-              f"{k['default_speed']:g} m/s {p['constant_default_speed']:.2f} s "
-              f"({100 * e['constant_default_speed']:+.0f} %), deceleration {p['deceleration']:.2f} s "
-              f"({100 * e['deceleration']:+.1f} %)")
+        best = "constant_best_speed_for_this_length"
+        print(
+            f"{L} m kick (launch {k['launch_speed']:.2f} m/s, rest {k['length']:.3f} m): "
+            f"75 % reached after {row['time_simulated_s']:.2f} s; constant "
+            f"{k['best_constant_speed']:.2f} m/s (best for this length) predicts "
+            f"{p[best]:.2f} s ({100 * e[best]:+.0f} %), constant {k['default_speed']:g} m/s "
+            f"{p['constant_default_speed']:.2f} s ({100 * e['constant_default_speed']:+.0f} %), "
+            f"deceleration {p['deceleration']:.2f} s ({100 * e['deceleration']:+.1f} %)"
+        )
         ends = [x for x in k["by_fraction"] if x["fraction"] in (0.25, 0.95)]
-        print("    " + "; ".join(
-            f"{int(100 * x['fraction'])} %: simulated {x['time_simulated_s']:.2f} s, constant(best) "
-            f"{x['time_predicted_s']['constant_best_speed_for_this_length']:.2f} s" for x in ends))
+        print(
+            "    "
+            + "; ".join(
+                f"{int(100 * x['fraction'])} %: simulated {x['time_simulated_s']:.2f} s, "
+                f"constant(best) {x['time_predicted_s'][best]:.2f} s"
+                for x in ends
+            )
+        )
     print(f"planner model: {r['planner']}")
     print(f"wrote {out / 'ball_model.json'}, {r['plot']}")

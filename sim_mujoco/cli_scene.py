@@ -25,21 +25,52 @@ def add_parser(subparsers) -> argparse.ArgumentParser:
         description=__doc__.split("\n\n")[0],
     )
     p.add_argument("scenario", type=Path, help="scenario JSON (SPEC section 4)")
-    p.add_argument("--out", type=Path, required=True, metavar="SCENE.xml", help="MJCF file to write")
-    p.add_argument("--frame", type=Path, default=None, metavar="OUT.png", help="render the staged scene")
-    p.add_argument("--video", type=Path, default=None, metavar="OUT.mp4",
-                   help="render a video (.mp4 or .gif) of --duration seconds")
-    p.add_argument("--camera", choices=("broadcast", "top"), default="broadcast",
-                   help="camera for --frame/--video (default broadcast)")
+    p.add_argument(
+        "--out", type=Path, required=True, metavar="SCENE.xml", help="MJCF file to write"
+    )
+    p.add_argument(
+        "--frame", type=Path, default=None, metavar="OUT.png", help="render the staged scene"
+    )
+    p.add_argument(
+        "--video",
+        type=Path,
+        default=None,
+        metavar="OUT.mp4",
+        help="render a video (.mp4 or .gif) of --duration seconds",
+    )
+    p.add_argument(
+        "--camera",
+        choices=("broadcast", "top"),
+        default="broadcast",
+        help="camera for --frame/--video (default broadcast)",
+    )
     p.add_argument("--duration", type=float, default=3.0, help="video length [s] (default 3)")
     p.add_argument("--fps", type=float, default=30.0, help="video frame rate (default 30)")
-    p.add_argument("--size", default="1280x720", metavar="WxH", help="image size (default 1280x720)")
-    p.add_argument("--deceleration", type=float, default=0.5, metavar="A",
-                   help="rolling deceleration of the ball on the turf [m/s²] (default 0.5)")
-    p.add_argument("--ball-velocity", type=float, nargs=2, default=None, metavar=("VX", "VY"),
-                   help="launch the ball at this velocity [m/s] at t=0 of the video")
-    p.add_argument("--robot-model", type=Path, default=None, metavar="FILE",
-                   help="robot MJCF instead of the shipped kid-size robot")
+    p.add_argument(
+        "--size", default="1280x720", metavar="WxH", help="image size (default 1280x720)"
+    )
+    p.add_argument(
+        "--deceleration",
+        type=float,
+        default=0.5,
+        metavar="A",
+        help="rolling deceleration of the ball on the turf [m/s²] (default 0.5)",
+    )
+    p.add_argument(
+        "--ball-velocity",
+        type=float,
+        nargs=2,
+        default=None,
+        metavar=("VX", "VY"),
+        help="launch the ball at this velocity [m/s] at t=0 of the video",
+    )
+    p.add_argument(
+        "--robot-model",
+        type=Path,
+        default=None,
+        metavar="FILE",
+        help="robot MJCF instead of the shipped kid-size robot",
+    )
     p.add_argument("--json", action="store_true", help="print a JSON summary of the scene")
     p.set_defaults(func=run)
     return p
@@ -77,15 +108,24 @@ def run(args) -> int:
     from sim_mujoco.turf import TurfConfig
 
     scenario = load_scenario(args.scenario)
-    config = SceneConfig(turf=TurfConfig(deceleration=args.deceleration), robot_model=args.robot_model)
+    config = SceneConfig(
+        turf=TurfConfig(deceleration=args.deceleration), robot_model=args.robot_model
+    )
     scene = build_scene(scenario, config)
     scene.write(args.out)
+    root = scene.template.root_body if scene.template is not None else ""
     summary = {
         "scene": str(args.out),
         "ball": "ball",
         "robots": [
-            {"name": r.name, "root_body": f"{r.name}/{scene.template.root_body}", "team": r.team,
-             "position": list(r.position), "heading": r.heading, "goalkeeper": r.goalkeeper}
+            {
+                "name": r.name,
+                "root_body": f"{r.name}/{root}",
+                "team": r.team,
+                "position": list(r.position),
+                "heading": r.heading,
+                "goalkeeper": r.goalkeeper,
+            }
             for r in scene.robots
         ],
         "timestep": scene.spec.option.timestep,
@@ -96,8 +136,10 @@ def run(args) -> int:
     if args.json:
         print(json.dumps(summary))
     else:
-        print(f"wrote {args.out}: ball + {len(scene.robots)} robots "
-              f"({', '.join(r.name for r in scene.robots)}), timestep {summary['timestep']} s")
+        print(
+            f"wrote {args.out}: ball + {len(scene.robots)} robots "
+            f"({', '.join(r.name for r in scene.robots)}), timestep {summary['timestep']} s"
+        )
         for key in ("frame", "video"):
             if key in summary:
                 print(f"wrote {summary[key]}")

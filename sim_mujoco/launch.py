@@ -17,7 +17,14 @@ from sim_mujoco import names
 from sim_mujoco.ball import BallConfig
 from sim_mujoco.turf import TurfConfig
 
-__all__ = ["Launch", "Trajectory", "launch_start", "plan_launches", "run_launches", "SLIP_TOLERANCE"]
+__all__ = [
+    "Launch",
+    "Trajectory",
+    "launch_start",
+    "plan_launches",
+    "run_launches",
+    "SLIP_TOLERANCE",
+]
 
 #: Contact-point slip speed below which the ball counts as rolling [m/s].
 SLIP_TOLERANCE = 0.01
@@ -61,7 +68,7 @@ class Trajectory:
 
 
 def launch_start(direction: float, back: float = 3.0) -> tuple[float, float]:
-    """A start point ``back`` [m] behind the centre spot, so the roll crosses the middle of the field."""
+    """A start ``back`` [m] behind the centre spot: the roll crosses the middle of the field."""
     return (-back * math.cos(direction), -back * math.sin(direction))
 
 
@@ -118,7 +125,11 @@ def run_launches(
     for k, la in enumerate(launches):
         mujoco.mj_resetData(model, data)
         data.qpos[qa : qa + 3] = [la.start[0], la.start[1], z_rest]
-        data.qvel[va : va + 3] = [la.speed * math.cos(la.direction), la.speed * math.sin(la.direction), 0.0]
+        data.qvel[va : va + 3] = [
+            la.speed * math.cos(la.direction),
+            la.speed * math.sin(la.direction),
+            0.0,
+        ]
         mujoco.mj_forward(model, data)
         mujoco.mj_getState(model, data, init[k], kind)
     datas = [mujoco.MjData(model) for _ in range(max(1, nthread))]

@@ -1,4 +1,4 @@
-"""Writes the shipped field and ball model files from the builders (``models/field``, ``models/ball``).
+"""Writes the shipped field and ball model files (``models/field``, ``models/ball``).
 
 ``python -m sim_mujoco.model_files`` regenerates them; ``tests/test_sim_models.py``
 checks that the shipped files are what the builders produce today.
@@ -40,7 +40,8 @@ def _contact_xml(turf: TurfConfig, ball: BallConfig) -> str:
     return (
         "  <contact>\n"
         f'    <exclude body1="{names.TURF_BODY}" body2="{names.BALL_BODY}"/>\n'
-        f'    <pair name="ball_turf" geom1="{names.TURF_GEOM}" geom2="{names.BALL_GEOM}" condim="6"\n'
+        f'    <pair name="ball_turf" geom1="{names.TURF_GEOM}" geom2="{names.BALL_GEOM}"'
+        ' condim="6"\n'
         f'          friction="{f:g} {f:g} {turf.ball_spin_friction:g} {mu_r:.9g} {mu_r:.9g}"\n'
         f'          solref="{-turf.bounce_stiffness:g} {-turf.bounce_damping:g}"/>\n'
         "  </contact>\n"
@@ -57,7 +58,8 @@ def model_files(turf: TurfConfig | None = None, ball: BallConfig | None = None) 
     options = '  <option timestep="0.002" integrator="implicitfast" cone="elliptic"/>\n'
     comment = (
         f"  <!-- Ball-turf pair: condim 6, rolling coefficient {mu_r:.6g} m gives a rolling\n"
-        f"       deceleration of {turf.deceleration:g} m/s^2 for the {ball.diameter:g} m hollow shell\n"
+        f"       deceleration of {turf.deceleration:g} m/s^2 for the {ball.diameter:g} m"
+        " hollow shell\n"
         "       (a = 3/5 mu_r g / r); solref gives restitution about 0.5 on the turf. -->\n"
     )
     field_scene = (
@@ -70,6 +72,7 @@ def model_files(turf: TurfConfig | None = None, ball: BallConfig | None = None) 
         + _contact_xml(turf, ball)
         + "</mujoco>\n"
     )
+    rgba = " ".join(f"{c:g}" for c in turf.rgba_light)
     ball_scene = (
         '<mujoco model="kickplan_ball_scene">\n'
         + _HEADER.replace("<!--", "  <!--")
@@ -79,12 +82,9 @@ def model_files(turf: TurfConfig | None = None, ball: BallConfig | None = None) 
         '    <light pos="0 0 4" dir="0 0 -1" directional="true"/>\n'
         f'    <body name="{names.TURF_BODY}">\n'
         f'      <geom name="{names.TURF_GEOM}" type="plane" size="5 5 0.05" priority="1"\n'
-        f'            friction="{turf.foot_friction:g} 0.005 0.0001" rgba="{" ".join(f"{c:g}" for c in turf.rgba_light)}"/>\n'
+        f'            friction="{turf.foot_friction:g} 0.005 0.0001" rgba="{rgba}"/>\n'
         "    </body>\n"
-        "  </worldbody>\n"
-        + comment
-        + _contact_xml(turf, ball)
-        + "</mujoco>\n"
+        "  </worldbody>\n" + comment + _contact_xml(turf, ball) + "</mujoco>\n"
     )
     return {
         "field/field.xml": field_spec().to_xml(),

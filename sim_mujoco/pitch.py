@@ -28,7 +28,9 @@ from sim_mujoco.turf import TurfConfig
 
 __all__ = ["add_pitch", "field_spec", "POST_RADIUS", "LINE_HEIGHT", "CIRCLE_SEGMENTS"]
 
-POST_RADIUS = 0.05  # [m] KidSize posts are 0.1 m across, as wide as... the goal line is thinner; fine.
+POST_RADIUS = (
+    0.05  # [m] KidSize posts are 0.1 m across, as wide as... the goal line is thinner; fine.
+)
 LINE_HEIGHT = 0.002  # [m] thickness of painted lines; they never touch anything
 STRIPE_HEIGHT = 0.001  # [m] mowing stripes lie under the lines
 NET_HALF_THICKNESS = 0.02  # [m] thick enough that a fast ball cannot tunnel through

@@ -111,8 +111,9 @@ class VideoWriter:
         if suffix == ".gif":
             self._writer = imageio.get_writer(self.path, mode="I", duration=1000.0 / fps, loop=0)
         else:
-            self._writer = imageio.get_writer(self.path, fps=fps, codec="libx264", quality=7,
-                                              macro_block_size=8)
+            self._writer = imageio.get_writer(
+                self.path, fps=fps, codec="libx264", quality=7, macro_block_size=8
+            )
 
     def add(self, image: np.ndarray) -> None:
         """Append one RGB frame."""

@@ -113,7 +113,6 @@ def _geom_corners(model, data, g: int) -> np.ndarray:
 @functools.lru_cache(maxsize=8)
 def _measure(path: Path) -> RobotTemplate:
     import mujoco
-
     from kickplan_models.kidsize import constants as kc
 
     spec = _load_spec(path)
@@ -124,7 +123,9 @@ def _measure(path: Path) -> RobotTemplate:
         raise ModelFileError("robot_model", f"cannot compile {path}: {reason}") from None
     free = [j for j in range(model.njnt) if model.jnt_type[j] == mujoco.mjtJoint.mjJNT_FREE]
     if len(free) != 1 or model.jnt_bodyid[free[0]] == 0:
-        raise ModelFileError("robot_model", f"{path}: expected exactly one free joint, on the root body")
+        raise ModelFileError(
+            "robot_model", f"{path}: expected exactly one free joint, on the root body"
+        )
     root = int(model.jnt_bodyid[free[0]])
     actuators = tuple(model.actuator(a).name for a in range(model.nu))
     joints = tuple(model.joint(int(model.actuator_trnid[a, 0])).name for a in range(model.nu))
@@ -135,7 +136,9 @@ def _measure(path: Path) -> RobotTemplate:
     for a in range(model.nu):
         data.qpos[model.jnt_qposadr[model.actuator_trnid[a, 0]]] = stand[a]
     mujoco.mj_kinematics(model, data)
-    colliding = [g for g in range(model.ngeom) if model.geom_contype[g] or model.geom_conaffinity[g]]
+    colliding = [
+        g for g in range(model.ngeom) if model.geom_contype[g] or model.geom_conaffinity[g]
+    ]
     corners = np.concatenate([_geom_corners(model, data, g) for g in colliding], axis=1)
     footprint = (
         float(corners[0].min()),
@@ -167,7 +170,7 @@ def _measure(path: Path) -> RobotTemplate:
 
 
 def _model_timestep(path: Path, fallback: float) -> float:
-    """The timestep of the model's own ``scene.xml`` beside it (where options live), else ``fallback``."""
+    """The timestep of the ``scene.xml`` next to the model (options live there) or ``fallback``."""
     import mujoco
 
     scene = path.with_name("scene.xml")
@@ -187,7 +190,9 @@ def load_robot_template(path: str | Path | None = None) -> RobotTemplate:
     return _measure(p.resolve())
 
 
-def attach_robot(spec, template: RobotTemplate, name: str, team: str, x: float, y: float, heading: float):
+def attach_robot(
+    spec, template: RobotTemplate, name: str, team: str, x: float, y: float, heading: float
+):
     """Attach a fresh copy of the robot as ``name`` standing at (x, y) [m] facing ``heading`` [rad].
 
     The root body keeps its free joint and ends up directly under the world body;

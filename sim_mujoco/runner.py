@@ -22,11 +22,15 @@ def controller_observation(world: World, name: str):
     """The ``controllers`` package's :class:`~controllers.Observation` of robot ``name``."""
     from controllers import Observation  # imported only where controllers are run
 
-    return Observation.from_free_joint_state(world.time, world.robot_qpos(name), world.robot_qvel(name))
+    return Observation.from_free_joint_state(
+        world.time, world.robot_qpos(name), world.robot_qvel(name)
+    )
 
 
 def _as_callable(controller: Any) -> Callable[[Any], Any]:
-    return controller.step if hasattr(controller, "step") and not callable(controller) else controller
+    return (
+        controller.step if hasattr(controller, "step") and not callable(controller) else controller
+    )
 
 
 def run_controllers(
@@ -37,7 +41,8 @@ def run_controllers(
     observe: Callable[[World, str], Any] | None = None,
     stop: Callable[[World], bool] | None = None,
 ) -> float:
-    """Run ``controllers`` (robot name -> controller) for ``duration`` [s] at ``control_period`` [s].
+    """Run ``controllers`` (robot name -> controller) for ``duration`` [s], one tick per
+    ``control_period`` [s].
 
     Robots without a controller keep their last targets. ``stop(world)``, checked
     after every control tick, ends the run early. Returns the simulated time [s].

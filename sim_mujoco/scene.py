@@ -16,6 +16,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
@@ -66,7 +67,9 @@ class SceneConfig:
     with_robots: bool = True
 
     def __post_init__(self) -> None:
-        if self.timestep is not None and not (math.isfinite(self.timestep) and 0 < self.timestep <= 0.02):
+        if self.timestep is not None and not (
+            math.isfinite(self.timestep) and 0 < self.timestep <= 0.02
+        ):
             raise SceneError("timestep", f"must be in (0, 0.02] s, got {self.timestep!r}")
 
 
@@ -100,7 +103,7 @@ class RobotPlacement:
 class Scene:
     """A staged scene: the spec (editable until compiled), its placements and robot template."""
 
-    spec: object
+    spec: Any  # mujoco.MjSpec (not imported at module level)
     scenario: Scenario | None
     config: SceneConfig
     robots: tuple[RobotPlacement, ...]
@@ -150,7 +153,9 @@ def ball_only_spec(config: SceneConfig | None = None, scenario_field=None, times
     from kickplan.field import DEFAULT_FIELD
 
     config = config or SceneConfig(with_robots=False)
-    return _base_spec(scenario_field or DEFAULT_FIELD, config, config.timestep or timestep, (0.0, 0.0))
+    return _base_spec(
+        scenario_field or DEFAULT_FIELD, config, config.timestep or timestep, (0.0, 0.0)
+    )
 
 
 def _placements(scenario: Scenario) -> tuple[RobotPlacement, ...]:
@@ -216,7 +221,9 @@ def _robot_geoms(model, robot: str) -> list[int]:
     out = []
     for g in range(model.ngeom):
         b = model.geom_bodyid[g]
-        if model.body(b).name.startswith(prefix) and (model.geom_contype[g] or model.geom_conaffinity[g]):
+        if model.body(b).name.startswith(prefix) and (
+            model.geom_contype[g] or model.geom_conaffinity[g]
+        ):
             out.append(g)
     return out
 
@@ -238,7 +245,9 @@ def _gap_phrase(gap: float, min_gap: float) -> str:
     return f"collision geoms {gap:.3f} m apart, at least {min_gap:g} m needed"
 
 
-def _check_clearances(model, qpos, robots, template: RobotTemplate, scenario: Scenario, min_gap: float):
+def _check_clearances(
+    model, qpos, robots, template: RobotTemplate, scenario: Scenario, min_gap: float
+):
     """Raise :class:`SceneError` for the first robot that touches another robot or the ball."""
     import mujoco
 
@@ -291,6 +300,7 @@ def build_scene(scenario: Scenario, config: SceneConfig | None = None) -> Scene:
     spec = _base_spec(scenario.field, config, timestep, scenario.ball)
     robots = _placements(scenario) if template else ()
     for r in robots:
+        assert template is not None
         attach_robot(spec, template, r.name, r.team, r.position[0], r.position[1], r.heading)
     try:
         model = spec.compile()
@@ -300,9 +310,11 @@ def build_scene(scenario: Scenario, config: SceneConfig | None = None) -> Scene:
     if template is not None:
         _check_clearances(model, qpos, robots, template, scenario, config.min_gap)
     qpos = _settle(model, qpos, ctrl, scenario.ball)
-    for r in robots:  # settling may shift a trunk by millimetres; put each back on its spot
-        adr = model.jnt_qposadr[model.joint(f"{r.name}/{template.free_joint}").id]
-        qpos[adr : adr + 2] = r.position
+    if template is not None:
+        # Settling may shift a trunk by millimetres; put each back on its spot.
+        for r in robots:
+            adr = model.jnt_qposadr[model.joint(f"{r.name}/{template.free_joint}").id]
+            qpos[adr : adr + 2] = r.position
     spec.add_key(name=INITIAL_KEY, qpos=qpos.tolist(), ctrl=ctrl.tolist(), time=0.0)
     del mujoco
     return Scene(spec=spec, scenario=scenario, config=config, robots=robots, template=template)

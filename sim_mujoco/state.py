@@ -101,7 +101,8 @@ class BallStatus:
     """Where the ball is relative to the lines (string constants)."""
 
     IN_PLAY = "in_play"
-    #: The whole ball behind the opponent goal line between the posts, under the crossbar: we scored.
+    #: The whole ball behind the opponent goal line between the posts, under the
+    #: crossbar: we scored.
     GOAL_OPPONENT = "goal_opponent"
     #: The same at our goal: they scored.
     GOAL_OWN = "goal_own"

@@ -26,7 +26,9 @@ __all__ = ["TurfConfig", "rolling_coefficient", "SHELL_K", "add_ball_turf_contac
 SHELL_K = 2.0 / 3.0
 
 
-def rolling_coefficient(deceleration: float, radius: float, gravity: float = 9.81, k: float = SHELL_K) -> float:
+def rolling_coefficient(
+    deceleration: float, radius: float, gravity: float = 9.81, k: float = SHELL_K
+) -> float:
     """μr [m] that makes a ball of ``radius`` [m] roll to rest at ``deceleration`` [m/s²]."""
     if not (math.isfinite(deceleration) and deceleration > 0):
         raise InvalidInput("deceleration", f"must be > 0 m/s², got {deceleration!r}")
@@ -69,8 +71,14 @@ class TurfConfig:
             and self.deceleration > 0
         ):
             raise InvalidInput("deceleration", f"must be > 0 m/s², got {self.deceleration!r}")
-        for key in ("ball_friction", "ball_spin_friction", "bounce_stiffness", "bounce_damping",
-                    "foot_friction", "stripe_width"):
+        for key in (
+            "ball_friction",
+            "ball_spin_friction",
+            "bounce_stiffness",
+            "bounce_damping",
+            "foot_friction",
+            "stripe_width",
+        ):
             v = getattr(self, key)
             if not (math.isfinite(v) and v > 0):
                 raise InvalidInput(f"turf.{key}", f"must be > 0, got {v!r}")

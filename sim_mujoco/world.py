@@ -34,7 +34,8 @@ class WorldConfig:
     """How the world judges its state.
 
     Attributes:
-        fall_tilt: a robot whose trunk z axis leans more than this from the vertical has fallen [rad].
+        fall_tilt: a robot whose trunk z axis leans more than this from the vertical
+            has fallen [rad].
         fall_height_fraction: ... or whose trunk is lower than this fraction of its stand height.
         check_every_step: scan contacts for ball touches after every physics step
             (needed: a kick's contact lasts only a few steps). While every robot is
@@ -46,6 +47,14 @@ class WorldConfig:
     fall_tilt: float = 1.0
     fall_height_fraction: float = 0.5
     check_every_step: bool = True
+
+
+def _vec3(v) -> tuple[float, float, float]:
+    return (float(v[0]), float(v[1]), float(v[2]))
+
+
+def _vec4(v) -> tuple[float, float, float, float]:
+    return (float(v[0]), float(v[1]), float(v[2]), float(v[3]))
 
 
 class _RobotIndex:
@@ -117,7 +126,10 @@ class World:
 
     @classmethod
     def from_scenario(
-        cls, scenario: Scenario, scene_config: SceneConfig | None = None, config: WorldConfig | None = None
+        cls,
+        scenario: Scenario,
+        scene_config: SceneConfig | None = None,
+        config: WorldConfig | None = None,
     ) -> World:
         """Stage ``scenario`` (see :func:`sim_mujoco.scene.build_scene`) and compile it."""
         return cls(build_scene(scenario, scene_config), config)
@@ -179,7 +191,7 @@ class World:
         return n
 
     def check(self) -> None:
-        """Raise :class:`PhysicsUnstable` if MuJoCo warned since the last check or the state is not finite."""
+        """Raise :class:`PhysicsUnstable` on a new MuJoCo warning or a non-finite state."""
         d = self.data
         counts = np.array([w.number for w in d.warning], dtype=np.int64)
         new = counts - self._warnings_seen
@@ -203,13 +215,15 @@ class World:
         rot = self.data.xmat[self._ball_body].reshape(3, 3)
         w = rot @ v[b + 3 : b + 6]
         return BallState(
-            position=tuple(float(x) for x in q[a : a + 3]),
-            velocity=tuple(float(x) for x in v[b : b + 3]),
-            angular_velocity=tuple(float(x) for x in w),
+            position=_vec3(q[a : a + 3]),
+            velocity=_vec3(v[b : b + 3]),
+            angular_velocity=_vec3(w),
         )
 
-    def set_ball(self, position=None, velocity=(0.0, 0.0, 0.0), angular_velocity=(0.0, 0.0, 0.0)) -> None:
-        """Place the ball at ``position`` ((x, y) on the turf or (x, y, z)) [m] with a velocity [m/s]
+    def set_ball(
+        self, position=None, velocity=(0.0, 0.0, 0.0), angular_velocity=(0.0, 0.0, 0.0)
+    ) -> None:
+        """Place the ball at ``position`` ((x, y) on the turf or (x, y, z)) [m], velocity [m/s]
         and spin [rad/s] in the field frame."""
         q, v = self.data.qpos, self.data.qvel
         a, b = self._ball_qpos, self._ball_qvel
@@ -223,7 +237,7 @@ class World:
         self._mj.mj_forward(self.model, self.data)
 
     def ball_status(self) -> str:
-        """:class:`BallStatus` of the ball now: in play, in a goal, or out (whole ball over a line)."""
+        """:class:`BallStatus` now: in play, in a goal, or out (the whole ball over a line)."""
         f = self.field
         if f is None:
             return BallStatus.IN_PLAY
@@ -266,8 +280,10 @@ class World:
             if touching != self._touching:
                 self._touch_start = self.time
             self._touch = Touch(self.robot_names[touching], self.time, self._touch_start)
-            if not self.touches or self.touches[-1].first_time != self._touch_start or (
-                self.touches[-1].robot != self._touch.robot
+            if (
+                not self.touches
+                or self.touches[-1].first_time != self._touch_start
+                or (self.touches[-1].robot != self._touch.robot)
             ):
                 self.touches.append(self._touch)
             else:
@@ -295,9 +311,9 @@ class World:
         w_field = rot @ v[3:6]
         return RobotState(
             name=name,
-            position=tuple(float(x) for x in d.xpos[r.body]),
+            position=_vec3(d.xpos[r.body]),
             heading=float(math.atan2(rot[1, 0], rot[0, 0])),
-            velocity=tuple(float(x) for x in v[0:3]),
+            velocity=_vec3(v[0:3]),
             yaw_rate=float(w_field[2]),
             tilt=float(math.acos(max(-1.0, min(1.0, rot[2, 2])))),
         )
@@ -311,7 +327,9 @@ class World:
         return self.data.qvel[self._robot(name).qvel].copy()
 
     def robot_qpos(self, name: str) -> np.ndarray:
-        """Robot ``name``'s block of ``qpos`` (a copy): free joint (x, y, z, qw, qx, qy, qz), then joints.
+        """Robot ``name``'s block of ``qpos`` (a copy).
+
+        Free joint (x, y, z, qw, qx, qy, qz) first, then the joints.
 
         For the kid-size model the joints follow in actuator order.
         """
@@ -339,20 +357,26 @@ class World:
         r = self._robot(name)
         t = np.asarray(targets, dtype=float)
         if t.shape != (len(r.actuators),):
-            raise InvalidInput("targets", f"{name} needs {len(r.actuators)} targets, got shape {t.shape}")
+            raise InvalidInput(
+                "targets", f"{name} needs {len(r.actuators)} targets, got shape {t.shape}"
+            )
         if not np.isfinite(t).all():
             raise InvalidInput("targets", f"{name}: targets must be finite")
         self.data.ctrl[r.actuators] = t
 
     def stand_targets(self) -> np.ndarray:
-        """The stand pose [rad] in actuator order."""
-        return np.array(self.scene.template.stand_joint_positions)
+        """The stand pose [rad] in actuator order (empty without robots)."""
+        t = self.scene.template
+        return np.array(t.stand_joint_positions if t is not None else ())
 
     def is_fallen(self, name: str) -> bool:
         """True if the trunk leans more than ``fall_tilt`` or has sunk below the fall height."""
         s = self.robot_state(name)
         r = self._robot(name)
-        return s.tilt > self.config.fall_tilt or s.position[2] < self.config.fall_height_fraction * r.stand_height
+        return (
+            s.tilt > self.config.fall_tilt
+            or s.position[2] < self.config.fall_height_fraction * r.stand_height
+        )
 
     def fallen_robots(self) -> tuple[str, ...]:
         """Names of the robots that have fallen."""
@@ -366,22 +390,22 @@ class World:
         d = self.data
         sd = d.sensordata
 
-        def sensor(key: str, n: int) -> tuple[float, ...]:
+        def sensor(key: str, n: int) -> np.ndarray:
             s = r.sensors.get(key)
-            return tuple(float(x) for x in sd[s]) if s is not None else (0.0,) * n
+            return sd[s] if s is not None else np.zeros(n)
 
         return RobotObservation(
             time=self.time,
             name=name,
             joint_positions=d.qpos[r.qpos].copy(),
             joint_velocities=d.qvel[r.qvel].copy(),
-            trunk_quat=tuple(float(x) for x in d.qpos[r.qpos_free + 3 : r.qpos_free + 7]),
-            gyro=sensor(kc.GYRO_SENSOR, 3),
-            accelerometer=sensor(kc.ACCEL_SENSOR, 3),
+            trunk_quat=_vec4(d.qpos[r.qpos_free + 3 : r.qpos_free + 7]),
+            gyro=_vec3(sensor(kc.GYRO_SENSOR, 3)),
+            accelerometer=_vec3(sensor(kc.ACCEL_SENSOR, 3)),
             robot=self.robot_state(name),
             ball=self.ball_state(),
             foot_touch=(
-                sensor(kc.LEFT_FOOT_TOUCH_SENSOR, 1)[0],
-                sensor(kc.RIGHT_FOOT_TOUCH_SENSOR, 1)[0],
+                float(sensor(kc.LEFT_FOOT_TOUCH_SENSOR, 1)[0]),
+                float(sensor(kc.RIGHT_FOOT_TOUCH_SENSOR, 1)[0]),
             ),
         )

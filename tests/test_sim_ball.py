@@ -47,7 +47,9 @@ def test_ball_is_a_hollow_shell_with_the_configured_size_and_mass():
 
 @pytest.mark.parametrize("deceleration", [0.5, 0.3])
 def test_rolling_deceleration_matches_configured_within_3_percent(deceleration):
-    trajs = run_launches(plan_launches([1.5, 3.0], [0.0, 2.0]), turf=TurfConfig(deceleration=deceleration))
+    trajs = run_launches(
+        plan_launches([1.5, 3.0], [0.0, 2.0]), turf=TurfConfig(deceleration=deceleration)
+    )
     rolls = [Roll(t.t, t.distance, t.slide_end, t.launch.speed) for t in trajs]
     fitted = rolling_deceleration(rolls)
     assert fitted == pytest.approx(deceleration, rel=0.03)
@@ -76,13 +78,20 @@ def test_two_metre_drop_rebounds_about_half_a_metre():
 
 
 def test_ball_bounces_firmly_off_a_post():
-    """The ball's firm solref: it leaves a hard contact with about 0.6 of its speed (0.12 at MuJoCo's default)."""
+    """Firm solref: the ball leaves a hard contact with about 0.6 of its speed.
+
+    (MuJoCo's default solref gives about 0.12.)
+    """
     model = ball_only_spec().compile()
     data = mujoco.MjData(model)
     qa = model.jnt_qposadr[model.joint(names.BALL_JOINT).id]
     mujoco.mj_step(model, data, nstep=100)
     y_post = model.geom("goal_opponent_post_left").pos[1]
-    data.qpos[qa : qa + 3] = [4.55 - 0.5, y_post, 0.1 + 0.3]  # in the air, so the turf does not interfere
+    data.qpos[qa : qa + 3] = [
+        4.55 - 0.5,
+        y_post,
+        0.1 + 0.3,
+    ]  # in the air, so the turf does not interfere
     data.qvel[:] = 0.0
     data.qvel[0] = 3.0
     speeds = []

@@ -6,10 +6,18 @@ import numpy as np
 import pytest
 
 from kickplan.ballmodel import BallModel
-from sim_mujoco.ballfit import Roll, choose_planner_model, fit_models, kick_report, rolling_deceleration
+from sim_mujoco.ballfit import (
+    Roll,
+    choose_planner_model,
+    fit_models,
+    kick_report,
+    rolling_deceleration,
+)
 
 
-def _roll(model: BallModel, v0: float, slide: float = 0.0, dt: float = 0.01, T: float = 12.0) -> Roll:
+def _roll(
+    model: BallModel, v0: float, slide: float = 0.0, dt: float = 0.01, T: float = 12.0
+) -> Roll:
     t = np.arange(0.0, T, dt)
     kind, speed, a, k = model.kernel_args()
     from kickplan.ballmodel import distance_at
@@ -27,7 +35,9 @@ def decel_rolls():
 def test_rolling_deceleration_of_pure_deceleration_rolls(decel_rolls):
     assert rolling_deceleration(decel_rolls) == pytest.approx(0.45, rel=1e-6)
     # Without the slide's end (CSV input) the rolling window is estimated.
-    assert rolling_deceleration([Roll(r.t, r.s) for r in decel_rolls]) == pytest.approx(0.45, rel=1e-6)
+    assert rolling_deceleration([Roll(r.t, r.s) for r in decel_rolls]) == pytest.approx(
+        0.45, rel=1e-6
+    )
 
 
 def test_fits_recover_their_generating_model(decel_rolls):
@@ -38,7 +48,10 @@ def test_fits_recover_their_generating_model(decel_rolls):
     assert models["deceleration_drag"]["drag"] == pytest.approx(0.0, abs=1e-3)
     assert models["constant"]["errors"]["time_rmse_s"] > 0.1
     assert models["drag"]["errors"]["stops"] is False
-    assert choose_planner_model(models) == {"type": "deceleration", "deceleration": pytest.approx(0.45, rel=1e-4)}
+    assert choose_planner_model(models) == {
+        "type": "deceleration",
+        "deceleration": pytest.approx(0.45, rel=1e-4),
+    }
     lengths = [p["length"] for p in models["constant"]["speed_by_length"]]
     assert lengths == sorted(lengths)
 

@@ -1,4 +1,4 @@
-"""``kickplan calibrate ball``: JSON keys, recovery of the configured deceleration, --from CSV, errors."""
+"""``kickplan calibrate ball``: JSON keys, the configured deceleration recovered, --from, errors."""
 
 from __future__ import annotations
 
@@ -40,7 +40,10 @@ def test_json_has_the_spec_keys_and_recovers_the_deceleration(calibration):
     assert set(result["kicks"]) == {"2", "4"}
     for kick in result["kicks"].values():
         row = next(r for r in kick["by_fraction"] if r["fraction"] == 0.75)
-        assert set(row["time_predicted_s"]) >= {"constant_default_speed", "constant_best_speed_for_this_length"}
+        assert set(row["time_predicted_s"]) >= {
+            "constant_default_speed",
+            "constant_best_speed_for_this_length",
+        }
 
 
 def test_ball_model_file_loads_for_the_planner_and_plot_exists(calibration):

@@ -1,4 +1,4 @@
-"""Model files: every shipped field/ball/robot scene compiles and steps without warnings; READMEs; builders."""
+"""Model files: every shipped scene compiles and steps without warnings; READMEs; builders."""
 
 from __future__ import annotations
 
@@ -9,15 +9,22 @@ import pytest
 
 mujoco = pytest.importorskip("mujoco")
 
-from kickplan.field import Field  # noqa: E402
 from kickplan_models import model_path  # noqa: E402
+
+from kickplan.field import Field  # noqa: E402
 from sim_mujoco import names  # noqa: E402
 from sim_mujoco.model_files import model_files  # noqa: E402
 from sim_mujoco.pitch import POST_RADIUS, field_spec  # noqa: E402
 
 pytestmark = pytest.mark.physics
 
-MODEL_FILES = ["field/field.xml", "field/scene.xml", "ball/ball.xml", "ball/scene.xml", "kidsize/scene.xml"]
+MODEL_FILES = [
+    "field/field.xml",
+    "field/scene.xml",
+    "ball/ball.xml",
+    "ball/scene.xml",
+    "kidsize/scene.xml",
+]
 
 
 def _warnings(data) -> dict[str, int]:
@@ -36,7 +43,9 @@ def test_model_file_compiles_and_steps_one_second_without_warnings(rel):
     rng = np.random.default_rng(0)
     for _ in range(round(1.0 / model.opt.timestep)):
         if model.nu:  # noisy controls, as menagerie's tests do
-            data.ctrl[:] = data.qpos[model.jnt_qposadr[model.actuator_trnid[:, 0]]] + 0.02 * rng.standard_normal(model.nu)
+            data.ctrl[:] = data.qpos[
+                model.jnt_qposadr[model.actuator_trnid[:, 0]]
+            ] + 0.02 * rng.standard_normal(model.nu)
         mujoco.mj_step(model, data)
     assert _warnings(data) == {}
     assert np.isfinite(data.qpos).all()
@@ -54,21 +63,37 @@ def test_model_folder_has_readme(folder):
 @pytest.mark.parametrize("rel", sorted(model_files()))
 def test_generated_model_files_are_up_to_date(rel):
     shipped = model_path(*rel.split("/")).read_text()
-    assert shipped == model_files()[rel], f"models/{rel} is stale: run python -m sim_mujoco.model_files"
+    assert shipped == model_files()[rel], (
+        f"models/{rel} is stale: run python -m sim_mujoco.model_files"
+    )
 
 
 def test_lines_are_visual_only_and_goals_collide():
     model = field_spec().compile()
-    lines = [g for g in range(model.ngeom) if model.geom(g).name.startswith(("line_", "mark_", "stripe_"))]
+    lines = [
+        g
+        for g in range(model.ngeom)
+        if model.geom(g).name.startswith(("line_", "mark_", "stripe_"))
+    ]
     assert len(lines) > 60
     assert all(model.geom_contype[g] == 0 and model.geom_conaffinity[g] == 0 for g in lines)
     for side in ("opponent", "own"):
-        for part in ("post_left", "post_right", "crossbar", "net_back", "net_left", "net_right", "net_roof"):
+        for part in (
+            "post_left",
+            "post_right",
+            "crossbar",
+            "net_back",
+            "net_left",
+            "net_right",
+            "net_roof",
+        ):
             g = model.geom(f"{names.goal_name(side)}_{part}").id
             assert model.geom_contype[g] and model.geom_conaffinity[g]
 
 
-@pytest.mark.parametrize("field", [Field(), Field(length=6.0, width=4.0, goal_width=1.8, border_strip=0.7)])
+@pytest.mark.parametrize(
+    "field", [Field(), Field(length=6.0, width=4.0, goal_width=1.8, border_strip=0.7)]
+)
 def test_field_geometry_follows_parameters(field):
     model = field_spec(field).compile()
     data = mujoco.MjData(model)
@@ -76,7 +101,9 @@ def test_field_geometry_follows_parameters(field):
     post = data.geom_xpos[model.geom("goal_opponent_post_left").id]
     assert post[1] - POST_RADIUS == pytest.approx(field.goal_half_width)
     assert post[0] - POST_RADIUS == pytest.approx(field.half_length)
-    assert data.geom_xpos[model.geom("goal_own_post_right").id][0] == pytest.approx(-field.half_length - POST_RADIUS)
+    assert data.geom_xpos[model.geom("goal_own_post_right").id][0] == pytest.approx(
+        -field.half_length - POST_RADIUS
+    )
     assert data.geom_xpos[model.geom("line_touch_left").id][1] == pytest.approx(field.half_width)
     crossbar_top = data.geom_xpos[model.geom("goal_opponent_crossbar").id][2] + POST_RADIUS / 2
     assert crossbar_top == pytest.approx(field.goal_height + POST_RADIUS)

@@ -26,11 +26,25 @@ SCENARIO = {
 def _run(tmp_path, *extra):
     scenario = tmp_path / "scenario.json"
     scenario.write_text(json.dumps(SCENARIO))
-    env = {k: v for k, v in os.environ.items() if k != "MUJOCO_GL"}  # let kickplan choose EGL/OSMesa
+    env = {
+        k: v for k, v in os.environ.items() if k != "MUJOCO_GL"
+    }  # let kickplan choose EGL/OSMesa
     code = "import sys; from kickplan.cli.main import main; sys.exit(main(sys.argv[1:]))"
     return subprocess.run(
-        [sys.executable, "-c", code, "scene", str(scenario), "--out", str(tmp_path / "scene.xml"), *extra],
-        capture_output=True, text=True, env=env, timeout=120,
+        [
+            sys.executable,
+            "-c",
+            code,
+            "scene",
+            str(scenario),
+            "--out",
+            str(tmp_path / "scene.xml"),
+            *extra,
+        ],
+        capture_output=True,
+        text=True,
+        env=env,
+        timeout=120,
     )
 
 
@@ -58,8 +72,20 @@ def test_frames_from_both_cameras_show_the_field(tmp_path):
 
 def test_gif_video(tmp_path):
     gif = tmp_path / "clip.gif"
-    proc = _run(tmp_path, "--video", str(gif), "--duration", "0.2", "--fps", "10", "--size", "160x90",
-                "--ball-velocity", "2", "0")
+    proc = _run(
+        tmp_path,
+        "--video",
+        str(gif),
+        "--duration",
+        "0.2",
+        "--fps",
+        "10",
+        "--size",
+        "160x90",
+        "--ball-velocity",
+        "2",
+        "0",
+    )
     _skip_without_gl(proc)
     assert proc.returncode == 0, proc.stderr
     import imageio.v3 as iio

@@ -79,12 +79,16 @@ def test_initial_keyframe_stands_robots_at_their_places_with_default_headings(lo
         assert abs(math.remainder(heading - expected, 2 * math.pi)) < 1e-6
         knee = model.actuator(f"{r.name}/left_knee").id
         assert data.ctrl[knee] == pytest.approx(0.9)
-        assert data.qpos[model.jnt_qposadr[model.actuator_trnid[knee, 0]]] == pytest.approx(0.9, abs=0.05)
+        assert data.qpos[model.jnt_qposadr[model.actuator_trnid[knee, 0]]] == pytest.approx(
+            0.9, abs=0.05
+        )
     assert [r.goalkeeper for r in scene.robots] == [False] * 6 + [True]
 
 
 def test_explicit_headings_are_used():
-    d = dict(SPEC_EXAMPLE, teammate_headings=[0.5, 0.0, 0.0], opponent_headings=[0.0, 1.0, 2.0, 3.0])
+    d = dict(
+        SPEC_EXAMPLE, teammate_headings=[0.5, 0.0, 0.0], opponent_headings=[0.0, 1.0, 2.0, 3.0]
+    )
     s = build_scene(parse_scenario(d))
     assert [r.heading for r in s.robots] == [0.5, 0.0, 0.0, 0.0, 1.0, 2.0, 3.0]
 
@@ -104,7 +108,9 @@ def test_overlapping_robots_are_rejected_with_both_names():
     with pytest.raises(SceneError) as exc:
         build_scene(parse_scenario(d))
     msg = str(exc.value)
-    assert msg.startswith("opponents[0]: robot at (0.0, 1.6) overlaps teammates[1] at (0.0, 1.5) (collision geoms ")
+    assert msg.startswith(
+        "opponents[0]: robot at (0.0, 1.6) overlaps teammates[1] at (0.0, 1.5) (collision geoms "
+    )
     assert msg.endswith("centres 0.100 m apart)")
 
 
@@ -117,7 +123,9 @@ def test_min_gap_is_enforced():
 def test_robot_outside_field_and_border_is_rejected():
     with pytest.raises(InvalidInput) as exc:
         parse_scenario(dict(SPEC_EXAMPLE, opponents=[[6.0, 0.0]]))
-    assert str(exc.value) == "opponents[0]: (6.0, 0.0) is outside the field and its 1.0 m border strip"
+    assert (
+        str(exc.value) == "opponents[0]: (6.0, 0.0) is outside the field and its 1.0 m border strip"
+    )
 
 
 def test_unreadable_robot_model_is_a_clear_error(tmp_path):
@@ -159,9 +167,14 @@ def test_cli_scene_round_trip(scenario_file, tmp_path, capsys, monkeypatch):
     ("extra", "message"),
     [
         (["--deceleration", "0"], "kickplan scene: error: deceleration: must be > 0 m/s², got 0.0"),
-        (["--robot-model", "/nonexistent/robot.xml"],
-         "kickplan scene: error: robot_model: cannot load /nonexistent/robot.xml: no such file"),
-        (["--video", "clip.avi"], "kickplan scene: error: video: clip.avi: use a .mp4 or .gif file name"),
+        (
+            ["--robot-model", "/nonexistent/robot.xml"],
+            "kickplan scene: error: robot_model: cannot load /nonexistent/robot.xml: no such file",
+        ),
+        (
+            ["--video", "clip.avi"],
+            "kickplan scene: error: video: clip.avi: use a .mp4 or .gif file name",
+        ),
     ],
 )
 def test_cli_scene_bad_input_exits_2_with_one_line(scenario_file, tmp_path, capsys, extra, message):
@@ -175,5 +188,7 @@ def test_cli_scene_overlap_exits_2(tmp_path, capsys):
     p.write_text(json.dumps(dict(SPEC_EXAMPLE, teammates=[[-3.1, 0.2]])))
     assert main(["scene", str(p), "--out", str(tmp_path / "s.xml")]) == 2
     err = capsys.readouterr().err
-    assert err.startswith("kickplan scene: error: teammates[0]: robot at (-3.1, 0.2) overlaps the ball")
+    assert err.startswith(
+        "kickplan scene: error: teammates[0]: robot at (-3.1, 0.2) overlaps the ball"
+    )
     assert err.count("\n") == 1

@@ -20,8 +20,13 @@ pytestmark = pytest.mark.physics
 
 def _world(ball=(0.0, 0.0), ours=((-1.0, 0.0),), theirs=((2.0, 1.0),), **kw) -> World:
     scenario = parse_scenario(
-        {"ball": list(ball), "teammates": [list(p) for p in ours], "opponents": [list(p) for p in theirs],
-         "kick_lengths": [4.0], **kw}
+        {
+            "ball": list(ball),
+            "teammates": [list(p) for p in ours],
+            "opponents": [list(p) for p in theirs],
+            "kick_lengths": [4.0],
+            **kw,
+        }
     )
     return World.from_scenario(scenario)
 
@@ -45,8 +50,13 @@ def test_standing_robot_stays_upright_for_5_seconds_on_the_turf(world):
         assert not world.is_fallen(name)
         assert s.tilt < 0.1
         assert s.position[2] == pytest.approx(world.scene.template.stand_root_height, abs=0.01)
-        assert math.hypot(s.position[0] - world.placements[name].position[0],
-                          s.position[1] - world.placements[name].position[1]) < 0.02
+        assert (
+            math.hypot(
+                s.position[0] - world.placements[name].position[0],
+                s.position[1] - world.placements[name].position[1],
+            )
+            < 0.02
+        )
     np.testing.assert_allclose(world.ball_state().position[:2], (0.0, 0.0), atol=1e-6)
     assert world.last_touch is None
 
@@ -123,7 +133,9 @@ def test_run_controllers_with_any_callable(world):
         calls.append(obs.time)
         return world.stand_targets()
 
-    elapsed = run_controllers(world, {"ours_0": hold}, duration=0.2, control_period=0.02, observe=World.observe)
+    elapsed = run_controllers(
+        world, {"ours_0": hold}, duration=0.2, control_period=0.02, observe=World.observe
+    )
     assert elapsed == pytest.approx(0.2)
     assert len(calls) == 10
     assert not world.is_fallen("ours_0")
@@ -138,7 +150,9 @@ def test_observation_holds_ball_and_sensors(world):
 
 
 def test_world_without_robots_is_a_ball_on_the_field():
-    scenario = parse_scenario({"ball": [0.0, 0.0], "teammates": [[-1.0, 0.0]], "opponents": [], "kick_lengths": [2.0]})
+    scenario = parse_scenario(
+        {"ball": [0.0, 0.0], "teammates": [[-1.0, 0.0]], "opponents": [], "kick_lengths": [2.0]}
+    )
     w = World.from_scenario(scenario, SceneConfig(with_robots=False))
     assert w.robot_names == ()
     w.set_ball(velocity=(1.0, 0.0))
