@@ -155,7 +155,7 @@ def test_worker_death_keeps_finished_games(tmp_path, capsys, monkeypatch):
     )
     err = capsys.readouterr().err
     assert code == 2
-    assert "kickplan evaluate: error: evaluate: a worker process died;" in err
+    assert "kickplan evaluate: error: workers: a worker process died;" in err
     doc = json.loads((out / "results.json").read_text())
     assert not doc["complete"] and doc["games_planned"] == 60
     kept = doc["games"]
@@ -187,3 +187,26 @@ def test_summary_statistics():
     assert (round(lo, 4), round(hi, 4)) == (0.5322, 0.7182)
     assert wilson_interval(0, 10)[0] == 0.0
     assert wilson_interval(10, 10)[1] == pytest.approx(1.0)
+
+
+def test_ball_model_option_reaches_the_simulator(tmp_path, capsys):
+    args = (
+        "--games",
+        "2",
+        "--layouts",
+        "random",
+        "--kick-lengths",
+        "4",
+        "--strategies",
+        "forward",
+        "--workers",
+        "1",
+    )
+    _, const, _ = run_json(capsys, *args)
+    out = tmp_path / "dec"
+    _, dec, _ = run_json(capsys, *args, "--ball-model", "deceleration", "--out", str(out))
+    doc = json.loads((out / "results.json").read_text())
+    assert doc["config"]["ball_model"] == {"type": "deceleration", "deceleration": 0.5}
+    assert const["setups"][0]["games"] == dec["setups"][0]["games"] == 2
+    times = [g["time_s"] for g in doc["games"]]
+    assert all(t > 0 for t in times)

@@ -252,7 +252,7 @@ def run_tasks(
                             if other.done() and not other.exception():
                                 take(other.result())
                         raise WorkerDied(
-                            "evaluate",
+                            "workers",
                             f"a worker process died; {len(results)} of {len(tasks)} games "
                             "had finished and are kept",
                         ) from None
