@@ -228,3 +228,34 @@ def test_approach_reaches_the_kick_pose_in_physics(heading: float) -> None:
     assert pose.distance(goal) < 0.05
     assert math.degrees(pose.heading_error(goal)) < 5.0
     assert np.linalg.norm(data.qpos[ROBOT_NQ : ROBOT_NQ + 2] - ball) < 0.02  # ball untouched
+
+
+@pytest.mark.physics
+@pytest.mark.slow
+def test_approach_and_kick_two_metres_in_physics() -> None:
+    ball, direction = (0.0, 0.0), 0.4
+    model = make_pitch(ball)
+    data = mujoco.MjData(model)
+    data.qpos[:ROBOT_NQ] = walk_ready_qpos(Pose2D(-0.8, 0.5, -1.0))
+    data.qpos[ROBOT_NQ : ROBOT_NQ + 3] = [*ball, 0.1]
+    data.qpos[ROBOT_NQ + 3] = 1.0
+    data.ctrl[:] = data.qpos[7:ROBOT_NQ]
+    walk = WalkController()
+    b = ApproachAndKick(walk)
+
+    def observe() -> Observation:
+        return Observation.from_free_joint_state(
+            data.time, data.qpos[:ROBOT_NQ], data.qvel[:ROBOT_NV]
+        )
+
+    b.reset(observe(), ball, direction_rad=direction, length=2.0)
+    substeps = round(walk.config.control_dt / model.opt.timestep)
+    while b.status is Status.RUNNING and data.time < 40.0:
+        data.ctrl[:] = b.step(observe(), ball)
+        mujoco.mj_step(model, data, nstep=substeps)
+    assert b.status is Status.DONE
+    mujoco.mj_step(model, data, nstep=round(8.0 / model.opt.timestep))
+    moved = data.qpos[ROBOT_NQ : ROBOT_NQ + 2] - np.array(ball)
+    assert np.linalg.norm(moved) == pytest.approx(2.0, abs=0.4)
+    assert abs(math.degrees(math.atan2(moved[1], moved[0]) - direction)) < 10.0
+    assert observe().trunk_tilt < 0.5
