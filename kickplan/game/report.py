@@ -114,7 +114,7 @@ def plot_success(summary: dict[str, Any], cfg: EvalConfig, path: str | Path) -> 
             ax.errorbar(
                 pos,
                 rate,
-                yerr=[rate - lo, hi - rate],
+                yerr=np.vstack([rate - lo, hi - rate]),
                 fmt="none",
                 ecolor="black",
                 capsize=3,
