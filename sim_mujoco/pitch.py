@@ -14,13 +14,12 @@ Layout, in the field frame (SPEC section 1):
 * Cameras ``broadcast`` (side view from the grandstand) and ``top`` (straight
   down, the whole field and border in view).
 
-Run ``python -m sim_mujoco.pitch`` to regenerate ``models/field/field.xml``.
+``python -m sim_mujoco.model_files`` regenerates ``models/field/field.xml`` from it.
 """
 
 from __future__ import annotations
 
 import math
-import sys
 
 from kickplan.field import DEFAULT_FIELD, Field
 from sim_mujoco import names
@@ -285,19 +284,3 @@ def field_spec(f: Field = DEFAULT_FIELD, turf: TurfConfig | None = None):
     spec.option.cone = mujoco.mjtCone.mjCONE_ELLIPTIC
     add_pitch(spec, f, turf)
     return spec
-
-
-def main(argv: list[str] | None = None) -> int:
-    """Write the default field to ``models/field/field.xml`` (or the path given)."""
-    from kickplan_models import model_path
-
-    args = sys.argv[1:] if argv is None else argv
-    out = args[0] if args else str(model_path("field", "field.xml"))
-    with open(out, "w") as fh:
-        fh.write(field_spec().to_xml())
-    print(out)
-    return 0
-
-
-if __name__ == "__main__":  # pragma: no cover
-    sys.exit(main())

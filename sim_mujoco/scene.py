@@ -248,7 +248,8 @@ def _gap_phrase(gap: float, min_gap: float) -> str:
 def _check_clearances(
     model, qpos, robots, template: RobotTemplate, scenario: Scenario, min_gap: float
 ):
-    """Raise :class:`SceneError` for the first robot that touches another robot or the ball."""
+    """Raise :class:`SceneError` for the first robot that touches another robot, the ball or
+    a goal (and for a ball inside a goal post or net)."""
     import mujoco
 
     data = mujoco.MjData(model)
@@ -260,8 +261,32 @@ def _check_clearances(
     ball_geom = [model.geom(names.BALL_GEOM).id]
     bx, by = scenario.ball
     radius = model.geom_size[ball_geom[0], 0]
+    f = scenario.field
+    goals = {
+        side: [
+            g
+            for g in range(model.ngeom)
+            if model.geom_bodyid[g] == model.body(names.goal_name(side)).id
+        ]
+        for side in ("opponent", "own")
+    }
+
+    def check_goal(name: str, what: str, x: float, y: float, own_geoms, extent: float) -> None:
+        if abs(x) < f.half_length - extent - 0.1:
+            return
+        side = "opponent" if x > 0 else "own"
+        gap = _min_distance(model, data, own_geoms, goals[side])
+        if gap < 0.0:
+            raise SceneError(
+                name,
+                f"{what} at ({x}, {y}) overlaps the {names.goal_name(side)} frame or net "
+                f"({_gap_phrase(gap, 0.0)})",
+            )
+
+    check_goal("ball", "ball", bx, by, ball_geom, radius)
     for i, r in enumerate(robots):
         px, py = r.position
+        check_goal(r.scenario_field, "robot", px, py, geoms[r.name], reach)
         centre_gap = math.hypot(px - bx, py - by)
         if centre_gap <= reach + radius + min_gap:
             gap = _min_distance(model, data, geoms[r.name], ball_geom)
@@ -288,7 +313,7 @@ def build_scene(scenario: Scenario, config: SceneConfig | None = None) -> Scene:
     """Stage ``scenario``: field of ``scenario.field``, ball at rest, robots in their stand pose.
 
     Raises:
-        SceneError: robots overlap each other or the ball.
+        SceneError: robots overlap each other, the ball or a goal.
         ModelFileError: the robot model cannot be read or compiled.
         kickplan.errors.InvalidInput: a bad configuration value (e.g. deceleration <= 0).
     """

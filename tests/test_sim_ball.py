@@ -100,3 +100,31 @@ def test_ball_bounces_firmly_off_a_post():
         speeds.append(data.qvel[0])
     assert min(speeds) < -0.4 * 3.0, f"rebound speed {min(speeds):.2f} m/s"
     assert min(speeds) > -0.9 * 3.0
+
+
+@pytest.mark.parametrize(("firm", "low", "high"), [(True, 0.5, 0.75), (False, 0.0, 0.25)])
+def test_drop_on_a_robot_like_box_shows_the_firm_foot_contact(firm, low, high):
+    """A robot geom (priority 0, MuJoCo's default solref) takes the ball's firm contact."""
+    ball = BallConfig() if firm else BallConfig(contact_stiffness=1.0, contact_damping=1.0)
+    spec = ball_only_spec(SceneConfig(ball=ball, with_robots=False))
+    if not firm:  # MuJoCo's default solref (0.02, 1), for comparison
+        spec.geom(names.BALL_GEOM).solref = [0.02, 1.0]
+    sole = spec.worldbody.add_body(name="sole", pos=[2.0, 2.0, 0.3])
+    sole.add_geom(type=mujoco.mjtGeom.mjGEOM_BOX, size=[0.2, 0.2, 0.01], friction=[1.0, 0.01, 1e-4])
+    model = spec.compile()
+    data = mujoco.MjData(model)
+    qa = model.jnt_qposadr[model.joint(names.BALL_JOINT).id]
+    top = 0.31
+    drop = 0.5
+    data.qpos[qa : qa + 3] = [2.0, 2.0, top + 0.1 + drop]
+    hit, peak = False, 0.0
+    for _ in range(1500):
+        mujoco.mj_step(model, data)
+        z = data.qpos[qa + 2] - 0.1 - top
+        hit = hit or z < 0.0
+        if hit:
+            peak = max(peak, z)
+            if data.qvel[2] < 0 and peak > 0.005:
+                break
+    restitution = math.sqrt(max(peak, 0.0) / drop)
+    assert low <= restitution <= high

@@ -192,3 +192,24 @@ def test_cli_scene_overlap_exits_2(tmp_path, capsys):
         "kickplan scene: error: teammates[0]: robot at (-3.1, 0.2) overlaps the ball"
     )
     assert err.count("\n") == 1
+
+
+def test_robot_or_ball_inside_a_goal_post_is_rejected():
+    d = dict(SPEC_EXAMPLE, opponents=[[4.55, 1.35]], opponent_goalkeeper=None)
+    with pytest.raises(SceneError) as exc:
+        build_scene(parse_scenario(d))
+    assert str(exc.value).startswith(
+        "opponents[0]: robot at (4.55, 1.35) overlaps the goal_opponent frame or net "
+        "(collision geoms "
+    )
+    d = dict(SPEC_EXAMPLE, ball=[4.55, -1.35])
+    with pytest.raises(
+        SceneError, match=r"^ball: ball at \(4.55, -1.35\) overlaps the goal_opponent"
+    ):
+        build_scene(parse_scenario(d))
+
+
+def test_goalkeeper_may_stand_in_its_goal():
+    d = dict(SPEC_EXAMPLE, opponents=[[4.8, 0.0]], opponent_goalkeeper=0)
+    scene = build_scene(parse_scenario(d))
+    assert scene.robots[-1].goalkeeper and scene.robots[-1].position == (4.8, 0.0)
