@@ -107,13 +107,12 @@ def add_parser(subparsers: Any) -> argparse.ArgumentParser:
         "--record-hz", type=float, default=100.0, help="trajectory sample rate [Hz] (>= 50)"
     )
     ph.add_argument(
-        "--video", action="store_true", help="render each game from the broadcast camera"
+        "--kick-table",
+        metavar="PATH",
+        help="the robot's kick table (strength per length; default: the one controllers ships)",
     )
     ph.add_argument(
-        "--teleport-kicker",
-        action="store_true",
-        help="kinematic shortcut (off by default): place the kicker at its kick pose instead of "
-        "walking; named in every report",
+        "--video", action="store_true", help="render each game from the broadcast camera"
     )
     ph.add_argument(
         "--runner",
@@ -212,8 +211,8 @@ def _build(args: argparse.Namespace):
         ball_offset=args.ball_offset,
         record_hz=args.record_hz,
         video=args.video,
-        teleport_kicker=args.teleport_kicker,
         expert_table=args.expert_table,
+        kick_table=args.kick_table,
         compare_models=_compare_models(args.compare_model),
         wall_limit=args.wall_limit,
     )

@@ -39,9 +39,8 @@ class ValidateConfig:
         record_hz: ball trajectory sample rate [Hz] (>= 50).
         video: render the broadcast camera of each game to an mp4 (GIF fallback).
         video_fps: frames per second of the video.
-        teleport_kicker: kinematic shortcut, off by default: put the kicker at its
-            kick pose instead of walking there. Every report of a run with it says so.
         expert_table: the expert strategy's table (None: the packaged one).
+        kick_table: the robot's kick table (None: the one ``controllers`` ships).
         compare_models: extra ball models for the timing report,
             ``{name: ball-model dict}`` (e.g. the fits of ``kickplan calibrate ball``).
         physics_dt: physics timestep [s] (None: the scene's default).
@@ -59,8 +58,8 @@ class ValidateConfig:
     record_hz: float = 100.0
     video: bool = False
     video_fps: float = 25.0
-    teleport_kicker: bool = False
     expert_table: str | None = None
+    kick_table: str | None = None
     compare_models: tuple[tuple[str, dict[str, Any]], ...] = ()
     physics_dt: float | None = None
     wall_limit: float | None = None
@@ -86,8 +85,9 @@ class ValidateConfig:
 
     @property
     def shortcuts(self) -> tuple[str, ...]:
-        """Kinematic shortcuts in force, named in every report."""
-        return ("teleport_kicker",) if self.teleport_kicker else ()
+        """Kinematic shortcuts in force, named in every report (none exists: robots and
+        ball move only through physics)."""
+        return ()
 
     def to_dict(self) -> dict[str, Any]:
         d = {f.name: getattr(self, f.name) for f in fields(self)}

@@ -54,7 +54,10 @@ def _plot_time_errors(
         ax.set_title(f"{basis} length")
         ax.grid(alpha=0.3)
     axes[0].set_ylabel("model time - physics time [s]")
-    axes[0].legend(loc="best", fontsize=8)
+    for ax in axes:
+        if ax.get_legend_handles_labels()[0]:
+            ax.legend(loc="best", fontsize=8)
+            break
     fig.suptitle("Time to reach each point of the ball's path: model against physics")
     fig.tight_layout()
     if drawn:

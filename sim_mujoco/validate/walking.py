@@ -1,0 +1,77 @@
+"""A walk with a planning horizon: long walks fed to placo as a moving, nearby target.
+
+``controllers.WalkController`` plans footsteps and the CoM trajectory all the
+way to its target and replans the whole of it every step; for a 6 m walk one
+replan took about 0.2 s here (the ~90 footsteps), which made a game run slower
+than real time. :class:`HorizonWalk` gives the same controller a target at most
+``horizon`` metres ahead along the straight line to the real one (facing along
+the way), moved on as the robot walks, and the real target once it is that
+close. Arrival, as the behaviours see it, is arrival at the real target.
+Nothing is moved by hand: this only changes which goal the walk plans for.
+"""
+
+from __future__ import annotations
+
+import math
+
+from controllers import Pose2D, WalkController
+
+__all__ = ["HorizonWalk"]
+
+
+class HorizonWalk(WalkController):
+    """:class:`controllers.WalkController` planning at most ``horizon`` [m] ahead.
+
+    Args:
+        horizon: distance [m] of the intermediate target from the robot.
+        advance: move the intermediate target on when it is this much [m] closer
+            than ``horizon`` (fewer replans).
+    """
+
+    def __init__(self, horizon: float = 0.8, advance: float = 0.3, **kwargs) -> None:
+        super().__init__(**kwargs)
+        self.horizon = horizon
+        self.advance = advance
+        self._final: Pose2D | None = None
+
+    def reset(self, observation) -> None:
+        super().reset(observation)
+        self._final = None
+
+    def set_target(self, pose_in_field: Pose2D | None) -> None:
+        self._final = pose_in_field
+        super().set_target(self._carrot() if pose_in_field is not None else None)
+
+    @property
+    def target(self) -> Pose2D | None:
+        return self._final
+
+    def arrived(self) -> bool:
+        if self._final is None or self.walking:
+            return False
+        return self._within(self.measured_pose(), self._final)
+
+    def _carrot(self) -> Pose2D | None:
+        final = self._final
+        if final is None:
+            return None
+        pose = self.measured_pose()
+        d = pose.distance(final)
+        if d <= self.horizon:
+            return final
+        ux, uy = (final.x - pose.x) / d, (final.y - pose.y) / d
+        return Pose2D(pose.x + self.horizon * ux, pose.y + self.horizon * uy, math.atan2(uy, ux))
+
+    def step(self, observation):
+        q = super().step(observation)
+        final = self._final
+        current = self._target
+        if final is None or current is None or current == final:
+            return q
+        pose = self.measured_pose()
+        if (
+            pose.distance(current) < self.horizon - self.advance
+            or pose.distance(final) <= self.horizon
+        ):
+            super().set_target(self._carrot())
+        return q

@@ -1,0 +1,48 @@
+"""kickplan validate under MuJoCo: one short real game end to end (one kick scores)."""
+
+from __future__ import annotations
+
+import json
+
+import pytest
+
+from kickplan.cli.main import main
+from kickplan.timing import read_trajectory_csv
+
+pytestmark = pytest.mark.physics
+
+#: Our robot 0.3 m behind the ball, 1.9 m from the goal mouth, nobody in the way.
+ONE_KICK_GOAL = {
+    "ball": [2.6, 0.0],
+    "teammates": [[2.3, 0.0]],
+    "opponents": [[-3.5, 2.5]],
+    "kick_lengths": [2.0],
+}
+
+
+def test_one_kick_scores_under_physics(tmp_path, capsys):
+    scen = tmp_path / "one_kick_goal.json"
+    scen.write_text(json.dumps(ONE_KICK_GOAL))
+    out = tmp_path / "run"
+    assert main(["validate", str(scen), "--out", str(out), "--time-cap", "30", "--json"]) == 0
+    summary = json.loads(capsys.readouterr().out)
+    res = json.loads((out / "results.json").read_text())
+    (game,) = res["games"]
+    assert game["runner"] == "physics" and game["shortcuts"] == []
+    assert game["outcome"] == "goal", (game["outcome"], game.get("cause"), game.get("error"))
+    assert len(game["kicks"]) == 1
+    kick = game["kicks"][0]
+    assert kick["kicker"] == "ours_0" and kick["ended_by"] == "goal"
+    assert abs(kick["planned_direction_rad"]) < 0.1
+    assert kick["rest"][0] > 4.5  # in the goal
+    traj = read_trajectory_csv(out / kick["trajectory"])
+    assert traj.t[0] == 0.0 and traj.sample_rate_hz() >= 50
+    assert traj.length > 1.5
+    # The walking time physics took against the planner's approach model.
+    assert kick["approach_s"] > 0 and kick["planned_approach_s"] > 0
+    # The constant-speed check ran on it.
+    models = {e["model"] for e in kick["analysis"]["time_errors"]}
+    assert {"constant", "deceleration"} <= models
+    assert summary["setups"][0]["success_rate"] == 1.0
+    report = (out / "report.md").read_text()
+    assert "SYNTHETIC" not in report and "| goal |" in report
