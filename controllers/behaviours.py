@@ -71,6 +71,11 @@ class _WalkingBehaviour:
         self._hold: np.ndarray | None = None
         self._sent: Pose2D | None = None
 
+    @property
+    def control_dt(self) -> float:
+        """Period [s] at which ``step`` must be called: the walk's."""
+        return self.walk.config.control_dt
+
     def _reset_walk(self, observation: Observation) -> None:
         self.walk.reset(observation)
         self.status = Status.RUNNING

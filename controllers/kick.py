@@ -125,6 +125,11 @@ class KickController:
 
     # ------------------------------------------------------------------ interface
     @property
+    def control_dt(self) -> float:
+        """Period [s] at which :meth:`step` must be called (the kick table assumes 0.01 s)."""
+        return self.config.control_dt
+
+    @property
     def phase(self) -> str:
         return self._phase
 

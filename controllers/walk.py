@@ -211,6 +211,11 @@ class WalkController:
         self._target = pose_in_field
 
     @property
+    def control_dt(self) -> float:
+        """Period [s] at which :meth:`step` must be called."""
+        return self.config.control_dt
+
+    @property
     def target(self) -> Pose2D | None:
         return self._target
 
