@@ -6,10 +6,13 @@ Phases (times in :class:`KickConfig`):
    kicking foot fixed, CoM over the support sole, trunk upright).
 2. ``windup``: the kicking foot lifts and draws back behind the support foot,
    the CoM stays over the support sole.
-3. ``strike``: joint space. The hip pitches forward and the knee snaps
-   straight toward a follow-through pose well past the ball, so the servos are
-   still pushing at impact; ``strength`` scales how fast the targets travel
-   (1: a step, the servo's own speed limit binds).
+3. ``strike``: joint space. The kicking hip pitches forward and the knee
+   snaps straight (``knee_delay`` later, so the foot clears the floor under the
+   hip) toward a follow-through pose well past the ball, so the servos still
+   push at impact; the rest of the body moves to an IK pose that keeps the CoM
+   over the support sole with the leg extended. ``strength`` in [0.5, 1]
+   scales how fast the kicking leg's targets travel (1: a step, the servo's own
+   speed limit binds) and stretches the phase by 1/strength.
 4. ``recover``: IK again, from the measured pose: the kicking foot comes back
    beside the support foot and the CoM returns between the feet.
 
@@ -121,7 +124,6 @@ class KickController:
         self._phase = "done"
         self._strike_from: np.ndarray | None = None
         self._strike_to: np.ndarray | None = None
-        self._held: np.ndarray | None = None
 
     # ------------------------------------------------------------------ interface
     @property

@@ -53,28 +53,12 @@ def test_deceleration_full_edge_time_is_close(a: float, ell: float) -> None:
 RING_LENGTHS = sorted({0.1 * math.sqrt(di * di + dj * dj) for di, dj in ref.ring(2.0)})
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason=(
-        "BUG: kickplan/ballmodel.py travel_time, deceleration branch (lines 127-131) evaluates "
-        "v0*v0 - 2*a*s with v0 = sqrt(2aℓ) already rounded; at s = ℓ (every ordinary edge) "
-        "that is rounding noise (~4e-16) whose sqrt is ~2e-8, so full-edge times are off by "
-        "up to 4.2e-8 s (ℓ = 2.0, a = 0.5: 2.8284270826 vs sqrt(2ℓ/a) = 2.8284271247). "
-        "Fix: write v0² - 2as as 2a(ℓ - s), i.e. t = (sqrt(2aℓ) - sqrt(2a(ℓ - s))) / a."
-    ),
-)
 def test_deceleration_full_edge_time_is_exact() -> None:
     m = BallModel("deceleration", deceleration=0.5)
     worst = max(abs(m.travel_time(ell) - math.sqrt(2 * ell / 0.5)) for ell in RING_LENGTHS)
     assert worst <= 1e-12
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason="BUG: same cancellation in the planner's costs: a deceleration plan of 2 m kicks "
-    "is off its exact cost by ~4e-8 s per ordinary kick (kickplan/ballmodel.py:127-131): "
-    "3 ordinary 2 m kicks, cost low by 1.3e-7 s",
-)
 def test_deceleration_plan_cost_is_exact_to_1e_9() -> None:
     params = PlannerParams(ball_model=BallModel("deceleration", deceleration=0.5))
     planner = Planner(kick_lengths=(2.0,), params=params, heuristic="admissible")

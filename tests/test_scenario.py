@@ -139,22 +139,11 @@ def test_plan_attack_validates_positions() -> None:
     assert exc.value.field == "teammates[0]"
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason="BUG: kickplan/planner.py Planner.plan (lines ~103-110) never checks SPEC §2 valid "
-    "positions: ball (100, 0) is clamped to cell (89, 30) and planned (status ok), although "
-    "plan_attack/parse_scenario reject it as 'ball'",
-)
 def test_planner_plan_rejects_a_ball_far_outside_the_field() -> None:
     with pytest.raises(KickplanError):
         Planner().plan((100.0, 0.0), [(4.0, 0.0)], [])
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason="BUG: kickplan/planner.py Planner.plan accepts robots beyond the 1 m border strip "
-    "(teammate (50, 0) plans with cost 204 s; opponent (0, 60) is accepted)",
-)
 @pytest.mark.parametrize(
     "teammates,opponents", [([(50.0, 0.0)], []), ([(0.2, 0.0)], [(0.0, 60.0)])]
 )
@@ -163,11 +152,6 @@ def test_planner_plan_rejects_robots_outside_the_border(teammates, opponents) ->
         Planner().plan((0.0, 0.0), teammates, opponents)
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason="BUG: kickplan/planner.py _as_xy/plan: malformed points raise bare ValueError/"
-    "IndexError (np.reshape, ball[1]) instead of a KickplanError naming the field",
-)
 @pytest.mark.parametrize(
     "ball,teammates",
     [((0.0,), [(0.2, 0.0)]), ((0.0, 0.0), [(0.2, 0.0, 1.0)]), ((0.0, 0.0), [(0.2, "a")])],
