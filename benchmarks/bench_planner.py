@@ -58,6 +58,7 @@ FIRST_PLAN_TARGET_S = 1.5
 # --------------------------------------------------------------------------------------
 # Scenarios.
 
+
 def _local_layouts(n: int, seed: int) -> list[dict]:
     """The paper's two layouts (SPEC §5), used when kickplan.game is not there."""
     rng = np.random.default_rng(seed)
@@ -73,15 +74,24 @@ def _local_layouts(n: int, seed: int) -> list[dict]:
                     break
         else:  # attack
             carrier = (rng.uniform(-3.5, -2.5), rng.uniform(-1.5, 1.5))
-            mates = [carrier, (rng.uniform(-0.5, 0.5), rng.uniform(0.5, 2.5)),
-                     (rng.uniform(-0.5, 0.5), rng.uniform(-2.5, -0.5))]
-            opps = [(rng.uniform(-4.5, -2.5), rng.uniform(-2.5, 2.5)),
-                    (rng.uniform(-0.5, 1.0), rng.uniform(-1.0, 1.0)),
-                    (rng.uniform(-4.5, 4.5), rng.uniform(-3, 3))]
+            mates = [
+                carrier,
+                (rng.uniform(-0.5, 0.5), rng.uniform(0.5, 2.5)),
+                (rng.uniform(-0.5, 0.5), rng.uniform(-2.5, -0.5)),
+            ]
+            opps = [
+                (rng.uniform(-4.5, -2.5), rng.uniform(-2.5, 2.5)),
+                (rng.uniform(-0.5, 1.0), rng.uniform(-1.0, 1.0)),
+                (rng.uniform(-4.5, 4.5), rng.uniform(-3, 3)),
+            ]
             ball = (carrier[0] + 0.2, carrier[1])
-        out.append({"ball": [float(v) for v in ball],
-                    "teammates": [[float(x), float(y)] for x, y in mates],
-                    "opponents": [[float(x), float(y)] for x, y in opps] + [[4.3, 0.0]]})
+        out.append(
+            {
+                "ball": [float(v) for v in ball],
+                "teammates": [[float(x), float(y)] for x, y in mates],
+                "opponents": [[float(x), float(y)] for x, y in opps] + [[4.3, 0.0]],
+            }
+        )
     return out
 
 
@@ -93,13 +103,19 @@ def scenarios(n: int, seed: int) -> tuple[list[dict], str]:
     out = []
     for k in range(n):
         lay = make_layout("random" if k % 2 == 0 else "attack", k // 2, seed)
-        out.append({"ball": list(lay.ball), "teammates": [list(p) for p in lay.teammates],
-                    "opponents": [list(p) for p in lay.opponents]})
+        out.append(
+            {
+                "ball": list(lay.ball),
+                "teammates": [list(p) for p in lay.teammates],
+                "opponents": [list(p) for p in lay.opponents],
+            }
+        )
     return out, "kickplan.game.layouts.make_layout (random/attack alternating)"
 
 
 # --------------------------------------------------------------------------------------
 # Measurements.
+
 
 def pct(values, q: float) -> float:
     return float(np.percentile(np.asarray(values, dtype=np.float64), q))
@@ -132,8 +148,12 @@ def time_networkx(kls, heuristic: str, scen: list[dict]) -> dict:
     g = _LAYERS[kls]
     wall_ms, costs = [], []
     for d in scen:
-        p = ref.Problem(tuple(d["ball"]), tuple(map(tuple, d["teammates"])),
-                        tuple(map(tuple, d["opponents"])), tuple(kls))
+        p = ref.Problem(
+            tuple(d["ball"]),
+            tuple(map(tuple, d["teammates"])),
+            tuple(map(tuple, d["opponents"])),
+            tuple(kls),
+        )
         first = ref._first_layer_graph(p, offs)  # START and the states of the first kick
         added = [n for n in first.nodes if n not in g]
         g.add_nodes_from(added)
@@ -156,11 +176,15 @@ FIRST_PLAN = (
 
 def time_first_plan(repeats: int = 5) -> tuple[list[float], list[float]]:
     """(in-process import+first plan [s], whole subprocess wall [s]) per run."""
-    subprocess.run([sys.executable, "-c", FIRST_PLAN], check=True, capture_output=True)  # warm cache
+    subprocess.run(
+        [sys.executable, "-c", FIRST_PLAN], check=True, capture_output=True
+    )  # warm cache
     inner, outer = [], []
     for _ in range(repeats):
         t0 = time.perf_counter()
-        r = subprocess.run([sys.executable, "-c", FIRST_PLAN], check=True, capture_output=True, text=True)
+        r = subprocess.run(
+            [sys.executable, "-c", FIRST_PLAN], check=True, capture_output=True, text=True
+        )
         outer.append(time.perf_counter() - t0)
         inner.append(float(r.stdout.split()[0]))
     return inner, outer
@@ -169,6 +193,7 @@ def time_first_plan(repeats: int = 5) -> tuple[list[float], list[float]]:
 def time_cli_batch(scen: list[dict], repeats: int = 5) -> dict:
     """Best-of-``repeats`` wall times [s] of `kickplan plan --batch` (N lines and 1 line), of
     the N API calls in this process, and of `python -c "import kickplan.cli.main"`."""
+
     def best(cmd) -> float:
         subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL)  # warm caches
         runs = []
@@ -183,7 +208,9 @@ def time_cli_batch(scen: list[dict], repeats: int = 5) -> dict:
         for key, lines in (("batch", scen), ("batch_1", scen[:1])):
             path = Path(tmp) / f"{key}.jsonl"
             path.write_text("".join(json.dumps({**d, "kick_lengths": [4.0]}) + "\n" for d in lines))
-            out[key] = best([sys.executable, "-m", "kickplan", "plan", "--batch", str(path), "--json"])
+            out[key] = best(
+                [sys.executable, "-m", "kickplan", "plan", "--batch", str(path), "--json"]
+            )
     out["start"] = best([sys.executable, "-c", "import kickplan.cli.main"])
     api = []
     for _ in range(repeats):
@@ -199,6 +226,7 @@ def time_cli_batch(scen: list[dict], repeats: int = 5) -> dict:
 
 # --------------------------------------------------------------------------------------
 
+
 def ok(flag: bool) -> str:
     return "ok" if flag else "MISSED"
 
@@ -207,8 +235,12 @@ def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--n", type=int, default=1000, help="scenarios (default 1000)")
     ap.add_argument("--nx", type=int, default=100, help="scenarios for networkx (default 100)")
-    ap.add_argument("--nx-zero", type=int, default=5,
-                    help="scenarios for networkx with the zero heuristic (Dijkstra; slow)")
+    ap.add_argument(
+        "--nx-zero",
+        type=int,
+        default=5,
+        help="scenarios for networkx with the zero heuristic (Dijkstra; slow)",
+    )
     ap.add_argument("--seed", type=int, default=0)
     ap.add_argument("--skip-networkx", action="store_true")
     ap.add_argument("--skip-cli", action="store_true", help="skip the subprocess timings")
@@ -220,13 +252,20 @@ def main() -> None:
     except (AttributeError, OSError) as exc:
         pinned = f"not pinned ({exc})"
     scen, source = scenarios(args.n, args.seed)
-    print(f"kickplan planner benchmark: {len(scen)} scenarios from {source}, seed {args.seed}, {pinned}")
-    print(f"python {sys.version.split()[0]}, numpy {np.__version__}, networkx {nx.__version__}, "
-          f"load average {os.getloadavg()[0]:.2f} on {os.cpu_count()} CPUs")
+    print(
+        f"kickplan planner benchmark: {len(scen)} scenarios from {source}, "
+        f"seed {args.seed}, {pinned}"
+    )
+    print(
+        f"python {sys.version.split()[0]}, numpy {np.__version__}, networkx {nx.__version__}, "
+        f"load average {os.getloadavg()[0]:.2f} on {os.cpu_count()} CPUs"
+    )
     print()
     print("1. Planner.plan after warm-up (times in ms)")
-    header = (f"{'kicks':<9}{'heuristic':<11}{'plan_ms p50':>12}{'p99':>8}{'wall p50':>10}{'p99':>8}"
-              f"{'max':>8}{'exp p50':>9}{'p99':>7}   targets (p50, p99 of wall)")
+    header = (
+        f"{'kicks':<9}{'heuristic':<11}{'plan_ms p50':>12}{'p99':>8}{'wall p50':>10}{'p99':>8}"
+        f"{'max':>8}{'exp p50':>9}{'p99':>7}   targets (p50, p99 of wall)"
+    )
     print(header)
     results = {}
     for kls in KICK_SETS:
@@ -235,17 +274,24 @@ def main() -> None:
             results[kls, heur] = r
             w50, w99 = pct(r["wall_ms"], 50), pct(r["wall_ms"], 99)
             name = "{" + ", ".join(f"{k:g}" for k in kls) + "}"
-            print(f"{name:<9}{heur:<11}{pct(r['plan_ms'], 50):12.3f}{pct(r['plan_ms'], 99):8.3f}"
-                  f"{w50:10.3f}{w99:8.3f}{max(r['wall_ms']):8.2f}{pct(r['expanded'], 50):9.0f}"
-                  f"{pct(r['expanded'], 99):7.0f}   p50 <= {P50_TARGET_MS[kls]} {ok(w50 <= P50_TARGET_MS[kls])}, "
-                  f"p99 <= {P99_TARGET_MS} {ok(w99 <= P99_TARGET_MS)}")
+            print(
+                f"{name:<9}{heur:<11}{pct(r['plan_ms'], 50):12.3f}{pct(r['plan_ms'], 99):8.3f}"
+                f"{w50:10.3f}{w99:8.3f}{max(r['wall_ms']):8.2f}{pct(r['expanded'], 50):9.0f}"
+                f"{pct(r['expanded'], 99):7.0f}   "
+                f"p50 <= {P50_TARGET_MS[kls]} {ok(w50 <= P50_TARGET_MS[kls])}, "
+                f"p99 <= {P99_TARGET_MS} {ok(w99 <= P99_TARGET_MS)}"
+            )
     print()
 
     if not args.skip_networkx:
-        print("2. networkx astar_path on the explicit graph (graph build excluded) vs kickplan on the")
+        print(
+            "2. networkx astar_path on the explicit graph (graph build excluded) vs kickplan on the"
+        )
         print("   same scenarios; ratio = networkx median / kickplan median (wall, and plan_ms)")
-        print(f"{'kicks':<9}{'heuristic':<11}{'n':>5}{'networkx p50':>14}{'kickplan wall':>15}"
-              f"{'plan_ms':>9}{'ratio wall':>12}{'ratio plan_ms':>15}{'same cost':>11}")
+        print(
+            f"{'kicks':<9}{'heuristic':<11}{'n':>5}{'networkx p50':>14}{'kickplan wall':>15}"
+            f"{'plan_ms':>9}{'ratio wall':>12}{'ratio plan_ms':>15}{'same cost':>11}"
+        )
         for kls in KICK_SETS:
             for heur in ("paper", "admissible", "zero"):
                 sub = scen[: args.nx_zero if heur == "zero" else args.nx]
@@ -256,28 +302,40 @@ def main() -> None:
                 n50 = statistics.median(r["wall_ms"])
                 same = sum(abs(a - b) <= 1e-9 for a, b in zip(r["cost"], mine["cost"]))
                 name = "{" + ", ".join(f"{k:g}" for k in kls) + "}"
-                print(f"{name:<9}{heur:<11}{len(sub):5d}{n50:12.2f}ms{k50:13.3f}ms{p50:9.3f}"
-                      f"{n50 / k50:11.0f}x{n50 / p50:14.0f}x{same:>7}/{len(sub)}"
-                      f"   >= {RATIO_TARGET:.0f}x (wall) {ok(n50 / k50 >= RATIO_TARGET)}")
+                print(
+                    f"{name:<9}{heur:<11}{len(sub):5d}{n50:12.2f}ms{k50:13.3f}ms{p50:9.3f}"
+                    f"{n50 / k50:11.0f}x{n50 / p50:14.0f}x{same:>7}/{len(sub)}"
+                    f"   >= {RATIO_TARGET:.0f}x (wall) {ok(n50 / k50 >= RATIO_TARGET)}"
+                )
         print()
 
     if not args.skip_cli:
         inner, outer = time_first_plan()
         print("3. First plan in a new process, numba cache warm (5 runs, median)")
-        print(f"   import + first plan in the process: {statistics.median(inner):.3f} s; "
-              f"whole `python -c` subprocess: {statistics.median(outer):.3f} s   "
-              f"target <= {FIRST_PLAN_TARGET_S} s {ok(statistics.median(outer) <= FIRST_PLAN_TARGET_S)}")
+        print(
+            f"   import + first plan in the process: {statistics.median(inner):.3f} s; "
+            f"whole `python -c` subprocess: {statistics.median(outer):.3f} s   "
+            f"target <= {FIRST_PLAN_TARGET_S} s "
+            f"{ok(statistics.median(outer) <= FIRST_PLAN_TARGET_S)}"
+        )
         print()
         t = time_cli_batch(scen)
         n = len(scen)
         print(f"4. `kickplan plan --batch FILE --json` on {n} scenarios ({{4}}, paper), best of 5")
-        print(f"   batch subprocess: {t['batch']:.3f} s; API calls in process: {t['api']:.3f} s; "
-              f"`python -c \"import kickplan.cli.main\"`: {t['start']:.3f} s")
-        print(f"   API + start = {t['api'] + t['start']:.3f} s; batch / (API + start) = "
-              f"{t['batch'] / (t['api'] + t['start']):.2f}")
+        print(
+            f"   batch subprocess: {t['batch']:.3f} s; API calls in process: {t['api']:.3f} s; "
+            f'`python -c "import kickplan.cli.main"`: {t["start"]:.3f} s'
+        )
+        print(
+            f"   API + start = {t['api'] + t['start']:.3f} s; batch / (API + start) = "
+            f"{t['batch'] / (t['api'] + t['start']):.2f}"
+        )
         per_line = (t["batch"] - t["batch_1"]) / max(n - 1, 1) * 1e3
-        print(f"   a 1-line batch takes {t['batch_1']:.3f} s (start + numba cache load + one plan), so "
-              f"each further line costs {per_line:.3f} ms (API alone: {t['api'] / n * 1e3:.3f} ms)")
+        print(
+            f"   a 1-line batch takes {t['batch_1']:.3f} s "
+            "(start + numba cache load + one plan), so "
+            f"each further line costs {per_line:.3f} ms (API alone: {t['api'] / n * 1e3:.3f} ms)"
+        )
 
 
 if __name__ == "__main__":
