@@ -11,6 +11,7 @@ Every error names the offending field (``teammates[1]``, ``params.ball_speed``).
 
 from __future__ import annotations
 
+import difflib
 import json
 import math
 import numbers
@@ -191,10 +192,13 @@ def parse_scenario(d: Any, field_geometry: Field = DEFAULT_FIELD) -> Scenario:
     """Validate a scenario object (already decoded from JSON)."""
     if not isinstance(d, dict):
         raise InvalidScenario("scenario", "must be a JSON object")
+    unknown = sorted(set(d) - set(_REQUIRED) - set(_OPTIONAL))
     for key in _REQUIRED:
         if key not in d:
-            raise InvalidScenario(key, "missing required key")
-    unknown = sorted(set(d) - set(_REQUIRED) - set(_OPTIONAL))
+            # A misspelt key is the usual cause: name what was written instead.
+            close = difflib.get_close_matches(key, unknown, n=1)
+            hint = f" (found {close[0]!r}: misspelt?)" if close else ""
+            raise InvalidScenario(key, f"missing required key{hint}")
     if unknown:
         raise InvalidScenario(
             unknown[0], f"unknown key; valid keys are {', '.join(_REQUIRED + _OPTIONAL)}"

@@ -28,7 +28,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
-from functools import lru_cache
+from functools import cache, lru_cache
 
 import networkx as nx
 import numpy as np
@@ -110,7 +110,7 @@ class Model:
         return math.sqrt(2.0 * self.deceleration * longest_edge)
 
 
-@lru_cache(maxsize=None)
+@cache
 def ring(kick_length: float, cell: float = 0.1) -> tuple[tuple[int, int], ...]:
     """SPEC §2: (R - 0.5)² <= di² + dj² < (R + 0.5)², R = round(L / cell, 6)."""
     r = round(kick_length / cell, 6)
@@ -170,9 +170,19 @@ def edges_from(geo: Geometry, offs: np.ndarray, ci: np.ndarray, cj: np.ndarray):
     yc = np.where(goal, yc, y1)
     s = np.where(goal, np.hypot(xc - x0, yc - y0), ell)
     out = {
-        "si": si[keep], "sj": sj[keep], "ti": ti[keep], "tj": tj[keep],
-        "x0": x0[keep], "y0": y0[keep], "x1": x1[keep], "y1": y1[keep],
-        "ex": xc[keep], "ey": yc[keep], "ell": ell[keep], "s": s[keep], "goal": goal[keep],
+        "si": si[keep],
+        "sj": sj[keep],
+        "ti": ti[keep],
+        "tj": tj[keep],
+        "x0": x0[keep],
+        "y0": y0[keep],
+        "x1": x1[keep],
+        "y1": y1[keep],
+        "ex": xc[keep],
+        "ey": yc[keep],
+        "ell": ell[keep],
+        "s": s[keep],
+        "goal": goal[keep],
     }
     return out
 
@@ -187,7 +197,9 @@ def _later_edges(geo: Geometry, offs: np.ndarray, model: Model, cells: np.ndarra
     return src, dst, w
 
 
-def _add_layer_edges(g: nx.DiGraph, src: np.ndarray, dst: np.ndarray, w: np.ndarray, base: int) -> None:
+def _add_layer_edges(
+    g: nx.DiGraph, src: np.ndarray, dst: np.ndarray, w: np.ndarray, base: int
+) -> None:
     """Add later-kick edges from nodes ``base + src``: to flag-0 node dst, or to GOAL (the
     cheapest of a source's goal edges: only those can be parallel)."""
     plain = dst >= 0
@@ -231,7 +243,9 @@ class LaterLayer:
         self.graph = g if g.number_of_edges() < 300_000 else None  # memory: ~1 GB per big layer
 
     def full_layer(self) -> nx.DiGraph:
-        return self.graph if self.graph is not None else layer_graph(self.geo, self.offs, self.model)
+        return (
+            self.graph if self.graph is not None else layer_graph(self.geo, self.offs, self.model)
+        )
 
 
 @lru_cache(maxsize=64)
@@ -269,8 +283,10 @@ class Problem:
         hits = self.intersects(e["x0"], e["y0"], e["ex"], e["ey"])
         w = self.model.travel(e["ell"], e["s"]) * np.where(hits, self.intersect_factor, 1.0)
         w = w + self.approach0()
-        dst = [GOAL if g else geo.n_cells + int(a) * geo.ny + int(b)
-               for g, a, b in zip(e["goal"].tolist(), e["ti"].tolist(), e["tj"].tolist())]
+        dst = [
+            GOAL if g else geo.n_cells + int(a) * geo.ny + int(b)
+            for g, a, b in zip(e["goal"].tolist(), e["ti"].tolist(), e["tj"].tolist())
+        ]
         return dst, w.tolist(), e
 
     def intersects(self, x0, y0, x1, y1):
@@ -373,6 +389,7 @@ def travel_exact(model: Model, ell: float, s: float) -> float:
 # --------------------------------------------------------------------------------------
 # Scenarios as SPEC §4 dicts, and their conversion to a Problem.
 
+
 def problem_from_dict(d: dict, geo: Geometry | None = None) -> Problem:
     """A SPEC §4 scenario dict as a :class:`Problem` (SPEC defaults for absent params)."""
     prm = d.get("params") or {}
@@ -399,19 +416,28 @@ def problem_from_dict(d: dict, geo: Geometry | None = None) -> Problem:
     )
 
 
-def random_scenario(rng: np.random.Generator, kick_lengths, params: dict | None = None,
-                    geo: Geometry | None = None) -> dict:
+def random_scenario(
+    rng: np.random.Generator, kick_lengths, params: dict | None = None, geo: Geometry | None = None
+) -> dict:
     """A random scenario dict: the ball anywhere (up to one cell outside), one robot
     0.2 m from it, 0–2 more robots on the field or its border, 0–5 opponents (often one
     on the ball's way to the goal), random cost parameters unless ``params`` fixes them."""
     geo = geo or Geometry()
     hl, hw, c = geo.half_length, geo.half_width, geo.cell
-    ball = [float(rng.uniform(-hl - 0.9 * c, hl + 0.9 * c)), float(rng.uniform(-hw - 0.9 * c, hw + 0.9 * c))]
+    ball = [
+        float(rng.uniform(-hl - 0.9 * c, hl + 0.9 * c)),
+        float(rng.uniform(-hw - 0.9 * c, hw + 0.9 * c)),
+    ]
     a = rng.uniform(-math.pi, math.pi)
     mates = [[ball[0] + 0.2 * math.cos(a), ball[1] + 0.2 * math.sin(a)]]
     for _ in range(int(rng.integers(0, 3))):
-        mates.append([float(rng.uniform(-hl - 0.5, hl + 0.5)), float(rng.uniform(-hw - 0.5, hw + 0.5))])
-    opps = [[float(rng.uniform(-hl, hl)), float(rng.uniform(-hw, hw))] for _ in range(int(rng.integers(0, 5)))]
+        mates.append(
+            [float(rng.uniform(-hl - 0.5, hl + 0.5)), float(rng.uniform(-hw - 0.5, hw + 0.5))]
+        )
+    opps = [
+        [float(rng.uniform(-hl, hl)), float(rng.uniform(-hw, hw))]
+        for _ in range(int(rng.integers(0, 5)))
+    ]
     if rng.random() < 0.6:  # an opponent on the straight line to the goal centre
         t = rng.uniform(0.05, 0.6)
         opps.append([ball[0] + t * (hl - ball[0]), ball[1] * (1 - t) + float(rng.normal(0, 0.1))])
@@ -434,6 +460,7 @@ def random_scenario(rng: np.random.Generator, kick_lengths, params: dict | None 
 # --------------------------------------------------------------------------------------
 # A SPEC checker for plans in their JSON form (Plan.to_dict() or `kickplan plan --json`).
 
+
 def check_plan(plan: dict, p: Problem, time_tol: float = 1e-9) -> None:
     """Assert that ``plan`` is a valid path of ``p``'s graph with exact SPEC costs."""
     geo = p.geo
@@ -441,20 +468,26 @@ def check_plan(plan: dict, p: Problem, time_tol: float = 1e-9) -> None:
     kicks = plan["kicks"]
     assert kicks, "an ok plan has at least one kick"
     sx, sy = geo.centre(*p.start_cell)
-    assert kicks[0]["from"] == [sx, sy] or np.allclose(kicks[0]["from"], [sx, sy], atol=1e-12, rtol=0)
+    assert kicks[0]["from"] == [sx, sy] or np.allclose(
+        kicks[0]["from"], [sx, sy], atol=1e-12, rtol=0
+    )
     total = 0.0
     for n, k in enumerate(kicks):
         x0, y0 = k["from"]
         x1, y1 = k["to"]
         if n + 1 < len(kicks):
-            assert np.allclose(k["to"], kicks[n + 1]["from"], atol=1e-12, rtol=0), "kicks must chain"
+            assert np.allclose(k["to"], kicks[n + 1]["from"], atol=1e-12, rtol=0), (
+                "kicks must chain"
+            )
         di, dj = (x1 - x0) / geo.cell, (y1 - y0) / geo.cell
         odi, odj = round(di), round(dj)
         assert abs(di - odi) < 1e-6 and abs(dj - odj) < 1e-6, "kicks join cell centres"
         kl = k.get("kick_length")
         rings = [kl] if kl is not None else list(p.kick_lengths)
         assert kl is None or kl in p.kick_lengths
-        assert any((odi, odj) in ring(L, geo.cell) for L in rings), f"({odi}, {odj}) not in ring {rings}"
+        assert any((odi, odj) in ring(L, geo.cell) for L in rings), (
+            f"({odi}, {odj}) not in ring {rings}"
+        )
         # Source cells are field cells (their centre snaps back to themselves).
         i0, j0 = geo.snap(x0, y0)
         assert np.allclose(geo.centre(i0, j0), (x0, y0), atol=1e-12, rtol=0)
@@ -529,9 +562,16 @@ BAD_SCENARIOS = [
     ("missing-teammates", {"teammates": None}, ("teammates",)),
     ("missing-opponents", {"opponents": None}, ("opponents",)),
     ("missing-kick-lengths", {"kick_lengths": None}, ("kick_lengths",)),
-    ("misspelt-opponents", {"opponents": None, "oponents": [[0.5, 0.0]]}, ("opponents", "oponents")),
-    ("misspelt-kick-lengths", {"kick_lengths": None, "kick_length": [4.0]},
-     ("kick_lengths", "kick_length")),
+    (
+        "misspelt-opponents",
+        {"opponents": None, "oponents": [[0.5, 0.0]]},
+        ("opponents", "oponents"),
+    ),
+    (
+        "misspelt-kick-lengths",
+        {"kick_lengths": None, "kick_length": [4.0]},
+        ("kick_lengths", "kick_length"),
+    ),
     ("unknown-key", {"balls": [0.0, 0.0]}, ("balls",)),
     ("misspelt-param", {"params": {"ball_sped": 1.0}}, ("params.ball_sped",)),
     ("nan-ball", {"ball": [NAN, 0.2]}, ("ball",)),
@@ -553,11 +593,22 @@ BAD_SCENARIOS = [
     ("negative-ball-speed", {"params": {"ball_speed": -1.0}}, ("params.ball_speed",)),
     ("zero-ball-speed", {"params": {"ball_speed": 0.0}}, ("params.ball_speed",)),
     ("negative-robot-speed", {"params": {"robot_speed": -0.25}}, ("params.robot_speed",)),
-    ("negative-opponent-radius", {"params": {"opponent_radius": -0.2}}, ("params.opponent_radius",)),
-    ("negative-intersect-factor", {"params": {"intersect_factor": -1.0}}, ("params.intersect_factor",)),
+    (
+        "negative-opponent-radius",
+        {"params": {"opponent_radius": -0.2}},
+        ("params.opponent_radius",),
+    ),
+    (
+        "negative-intersect-factor",
+        {"params": {"intersect_factor": -1.0}},
+        ("params.intersect_factor",),
+    ),
     ("negative-post-clearance", {"params": {"post_clearance": -0.1}}, ("params.post_clearance",)),
-    ("negative-deceleration", {"params": {"ball_model": "deceleration", "deceleration": -0.5}},
-     ("params.deceleration",)),
+    (
+        "negative-deceleration",
+        {"params": {"ball_model": "deceleration", "deceleration": -0.5}},
+        ("params.deceleration",),
+    ),
     ("unknown-ball-model", {"params": {"ball_model": "drag"}}, ("params.ball_model",)),
     ("string-speed", {"params": {"ball_speed": "fast"}}, ("params.ball_speed",)),
     ("headings-count", {"teammate_headings": [0.0]}, ("teammate_headings",)),

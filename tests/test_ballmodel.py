@@ -10,7 +10,14 @@ import reference_graph as ref
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from kickplan import BallModel, BallModelError, KickplanError, Planner, PlannerParams, load_ball_model
+from kickplan import (
+    BallModel,
+    BallModelError,
+    KickplanError,
+    Planner,
+    PlannerParams,
+    load_ball_model,
+)
 from kickplan.ballmodel import distance_at
 
 lengths = st.floats(0.05, 12.0)
@@ -37,8 +44,9 @@ def test_deceleration_model_follows_the_spec_formula(a: float, ell: float, f: fl
     assert m.max_speed(ell) == pytest.approx(v0, rel=1e-14)
     expected = (v0 - math.sqrt(v0 * v0 - 2 * a * s)) / a
     assert m.travel_time(ell, s) == pytest.approx(expected, rel=1e-9, abs=1e-12)
-    assert m.travel_time(ell, s) == pytest.approx(ref.travel_exact(ref.Model("deceleration", 1.0, a), ell, s),
-                                                  rel=1e-9, abs=1e-12)
+    assert m.travel_time(ell, s) == pytest.approx(
+        ref.travel_exact(ref.Model("deceleration", 1.0, a), ell, s), rel=1e-9, abs=1e-12
+    )
 
 
 @settings(max_examples=40, deadline=None)
@@ -118,8 +126,12 @@ def test_model_files(tmp_path) -> None:
     wrapped = tmp_path / "calibrated.json"
     wrapped.write_text(json.dumps({"planner": {"type": "constant", "ball_speed": 1.5}}))
     assert load_ball_model(wrapped).ball_speed == 1.5
-    for text in ("not json {", json.dumps({"type": "linear_drag", "drag": 0.3}), "[]",
-                 json.dumps({"deceleration": 0.5})):
+    for text in (
+        "not json {",
+        json.dumps({"type": "linear_drag", "drag": 0.3}),
+        "[]",
+        json.dumps({"deceleration": 0.5}),
+    ):
         bad = tmp_path / "bad.json"
         bad.write_text(text)
         with pytest.raises(BallModelError):

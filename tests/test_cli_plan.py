@@ -45,14 +45,14 @@ def test_json_output_of_the_spec_example(tmp_path, capsys) -> None:
     assert rc == 0
     assert len(out.splitlines()) == 1
     d = json.loads(out)
-    assert SPEC_KEYS <= set(d)
+    assert set(d) >= SPEC_KEYS
     assert d["status"] == "ok"
     assert d["cost"] == pytest.approx(8.469803902718557, abs=1e-12)
     assert isinstance(d["expanded"], int) and d["expanded"] >= 1
     assert isinstance(d["plan_ms"], float) and d["plan_ms"] >= 0
     assert len(d["kicks"]) == 2
     for k in d["kicks"]:
-        assert SPEC_KICK_KEYS <= set(k)
+        assert set(k) >= SPEC_KICK_KEYS
     assert [k["goal"] for k in d["kicks"]] == [False, True]
     assert d["kicks"][1]["to"] == pytest.approx([5.050000000000001, 0.25], abs=1e-12)
     ref.check_plan(d, ref.problem_from_dict(SPEC_EXAMPLE))
@@ -73,20 +73,29 @@ def test_every_heuristic_and_the_human_output(tmp_path, capsys, heuristic: str) 
 
 def test_example_flag_plans_the_bundled_scenario(capsys) -> None:
     assert main(["plan", "--example", "--json", "--heuristic", "admissible"]) == 0
-    assert json.loads(capsys.readouterr().out)["cost"] == pytest.approx(8.469803902718557, abs=1e-12)
+    assert json.loads(capsys.readouterr().out)["cost"] == pytest.approx(
+        8.469803902718557, abs=1e-12
+    )
 
 
 def test_ball_model_option(tmp_path, capsys) -> None:
     path = str(_write(tmp_path, SPEC_EXAMPLE))
-    assert main(["plan", path, "--json", "--heuristic", "admissible", "--ball-model", "deceleration"]) == 0
+    assert (
+        main(["plan", path, "--json", "--heuristic", "admissible", "--ball-model", "deceleration"])
+        == 0
+    )
     d = json.loads(capsys.readouterr().out)
-    decel = ref.bad_scenario({"params": {"ball_model": "deceleration", "deceleration": 0.5}}, SPEC_EXAMPLE)
+    decel = ref.bad_scenario(
+        {"params": {"ball_model": "deceleration", "deceleration": 0.5}}, SPEC_EXAMPLE
+    )
     p = ref.problem_from_dict(decel)
     ref.check_plan(d, p)
     assert d["cost"] == pytest.approx(ref.optimal_cost(p), abs=1e-9)
     model = tmp_path / "ball_model.json"
     model.write_text(json.dumps({"type": "constant", "ball_speed": 2.0}))
-    assert main(["plan", path, "--json", "--heuristic", "admissible", "--ball-model", str(model)]) == 0
+    assert (
+        main(["plan", path, "--json", "--heuristic", "admissible", "--ball-model", str(model)]) == 0
+    )
     d = json.loads(capsys.readouterr().out)
     fast = ref.bad_scenario({"params": {"ball_speed": 2.0}}, SPEC_EXAMPLE)
     ref.check_plan(d, ref.problem_from_dict(fast))
@@ -105,9 +114,7 @@ def test_bad_scenario_exits_2_with_one_line(tmp_path, capsys, change: dict, fiel
     _assert_one_line_error(rc, cap.out, cap.err, fields)
 
 
-@pytest.mark.parametrize(
-    "content", [b"{not json", b"", b"\xff\xfe\x00\x01", b"[1, 2]", b'"ball"']
-)
+@pytest.mark.parametrize("content", [b"{not json", b"", b"\xff\xfe\x00\x01", b"[1, 2]", b'"ball"'])
 def test_a_file_that_is_not_a_scenario_object(tmp_path, capsys, content: bytes) -> None:
     path = tmp_path / "broken.json"
     path.write_bytes(content)
@@ -128,15 +135,25 @@ def test_a_missing_file(tmp_path, capsys) -> None:
     [
         ("notjson", "this is not JSON", "notjson.json"),
         ("nan-ball", json.dumps(ref.bad_scenario({"ball": [ref.NAN, 0.0]}, SPEC_EXAMPLE)), "ball"),
-        ("no-teammates", json.dumps(ref.bad_scenario({"teammates": []}, SPEC_EXAMPLE)), "teammates"),
-        ("long-kick", json.dumps(ref.bad_scenario({"kick_lengths": [12.0]}, SPEC_EXAMPLE)), "kick_lengths[0]"),
+        (
+            "no-teammates",
+            json.dumps(ref.bad_scenario({"teammates": []}, SPEC_EXAMPLE)),
+            "teammates",
+        ),
+        (
+            "long-kick",
+            json.dumps(ref.bad_scenario({"kick_lengths": [12.0]}, SPEC_EXAMPLE)),
+            "kick_lengths[0]",
+        ),
     ],
 )
 def test_errors_through_the_console_script(tmp_path, name: str, content: str, field: str) -> None:
     path = tmp_path / f"{name}.json"
     path.write_text(content)
     exe = [str(CONSOLE_SCRIPT)] if CONSOLE_SCRIPT.exists() else KICKPLAN
-    r = subprocess.run([*exe, "plan", str(path), "--json"], capture_output=True, text=True, timeout=60)
+    r = subprocess.run(
+        [*exe, "plan", str(path), "--json"], capture_output=True, text=True, timeout=60
+    )
     _assert_one_line_error(r.returncode, r.stdout, r.stderr, (field,))
 
 
@@ -193,7 +210,10 @@ def test_output_is_deterministic_except_plan_ms(tmp_path, capsys) -> None:
         runs.append(_without_plan_ms(capsys.readouterr().out))
     r = subprocess.run(
         [*KICKPLAN, "plan", "--batch", "-", "--json"],
-        input=batch.read_text(), capture_output=True, text=True, timeout=60,
+        input=batch.read_text(),
+        capture_output=True,
+        text=True,
+        timeout=60,
     )
     assert r.returncode == 2
     runs.append(_without_plan_ms(r.stdout))
@@ -217,7 +237,8 @@ def test_help_mentions_the_options(capsys) -> None:
 
 
 @pytest.mark.skipif(
-    not (Path(__file__).parents[1] / "kickplan" / "plot.py").exists(), reason="kickplan/plot.py absent"
+    not (Path(__file__).parents[1] / "kickplan" / "plot.py").exists(),
+    reason="kickplan/plot.py absent",
 )
 def test_plot_writes_a_png(tmp_path, capsys) -> None:
     out = tmp_path / "plan.png"

@@ -30,9 +30,7 @@ def test_spec_snapping_example() -> None:
     assert GRID.centre(*GRID.snap(-3.0, 0.2)) == pytest.approx((-2.95, 0.25), abs=1e-12)
 
 
-@pytest.mark.parametrize(
-    "i,j", [(0, 0), (89, 59), (15, 32), (90, 30), (-1, 0), (95, 61)]
-)
+@pytest.mark.parametrize("i,j", [(0, 0), (89, 59), (15, 32), (90, 30), (-1, 0), (95, 61)])
 def test_cell_centre_formula(i: int, j: int) -> None:
     """Centre (-4.5 + cell·(i + 0.5), -3 + cell·(j + 0.5)), off-field ring cells included."""
     assert GRID.centre(i, j) == (-4.5 + 0.1 * (i + 0.5), -3.0 + 0.1 * (j + 0.5))

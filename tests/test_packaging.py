@@ -18,8 +18,12 @@ def _declared_packages() -> set[str]:
 def test_every_subpackage_is_declared() -> None:
     declared = _declared_packages()
     found = set()
-    for top, name in (("kickplan", "kickplan"), ("sim_mujoco", "sim_mujoco"),
-                      ("controllers", "controllers"), ("models", "kickplan_models")):
+    for top, name in (
+        ("kickplan", "kickplan"),
+        ("sim_mujoco", "sim_mujoco"),
+        ("controllers", "controllers"),
+        ("models", "kickplan_models"),
+    ):
         for init in (ROOT / top).rglob("__init__.py"):
             rel = init.parent.relative_to(ROOT / top)
             found.add(".".join((name, *rel.parts)) if rel.parts else name)

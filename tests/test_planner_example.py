@@ -14,10 +14,24 @@ from kickplan.planner import plan_scenario
 
 SPEC_COST = 8.469803902718557
 SPEC_KICKS = [
-    {"from": [-2.95, 0.25], "to": [1.0500000000000007, 0.25], "length": 4.0,
-     "time": 5.019803902718558, "first": True, "intersects": False, "goal": False},
-    {"from": [1.0500000000000007, 0.25], "to": [5.050000000000001, 0.25], "length": 4.0,
-     "time": 3.4499999999999984, "first": False, "intersects": False, "goal": True},
+    {
+        "from": [-2.95, 0.25],
+        "to": [1.0500000000000007, 0.25],
+        "length": 4.0,
+        "time": 5.019803902718558,
+        "first": True,
+        "intersects": False,
+        "goal": False,
+    },
+    {
+        "from": [1.0500000000000007, 0.25],
+        "to": [5.050000000000001, 0.25],
+        "length": 4.0,
+        "time": 3.4499999999999984,
+        "first": False,
+        "intersects": False,
+        "goal": True,
+    },
 ]
 
 

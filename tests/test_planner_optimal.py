@@ -32,7 +32,9 @@ def test_cost_equals_networkx_dijkstra(name: str, scenario: dict, heuristic: str
 
 def test_enough_random_scenarios() -> None:
     assert len(SCENARIOS) >= 50
-    kinds = {(tuple(d["kick_lengths"]), d["params"].get("ball_model", "constant")) for _, d in SCENARIOS}
+    kinds = {
+        (tuple(d["kick_lengths"]), d["params"].get("ball_model", "constant")) for _, d in SCENARIOS
+    }
     assert ((2.0, 4.0), "deceleration") in kinds and ((1.55,), "constant") in kinds
 
 
@@ -51,9 +53,7 @@ SMALL_FIELD = Field(length=4.0, width=3.0, goal_width=1.2)
 @st.composite
 def small_field_scenarios(draw):
     seed = draw(st.integers(0, 2**32 - 1))
-    kls = draw(
-        st.sets(st.sampled_from([0.5, 0.85, 1.0, 1.55, 2.05]), min_size=1, max_size=2)
-    )
+    kls = draw(st.sets(st.sampled_from([0.5, 0.85, 1.0, 1.55, 2.05]), min_size=1, max_size=2))
     params = {"post_clearance": draw(st.sampled_from([0.0, 0.1, 0.25]))}
     if draw(st.booleans()):
         params.update(ball_model="deceleration", deceleration=draw(st.sampled_from([0.3, 1.0])))
@@ -100,8 +100,9 @@ def test_one_planner_reused_across_calls() -> None:
     planner = Planner(kick_lengths=(2.0, 4.0), heuristic="admissible")
     rng = np.random.default_rng(7)
     for _ in range(5):
-        d = ref.random_scenario(rng, (2.0, 4.0), {"robot_speed": 0.25, "opponent_radius": 0.2,
-                                                  "intersect_factor": 2.0})
+        d = ref.random_scenario(
+            rng, (2.0, 4.0), {"robot_speed": 0.25, "opponent_radius": 0.2, "intersect_factor": 2.0}
+        )
         first = planner.plan(d["ball"], d["teammates"], d["opponents"])
         again = planner.plan(d["ball"], d["teammates"], d["opponents"])
         assert first.kicks == again.kicks and first.cost == again.cost

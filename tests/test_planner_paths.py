@@ -57,8 +57,14 @@ def test_paper_heuristic_is_not_admissible_somewhere() -> None:
 def any_scenario(draw):
     """Default field, any parameters (ball speed, deceleration, post clearance included)."""
     seed = draw(st.integers(0, 2**32 - 1))
-    kls = draw(st.lists(st.sampled_from([0.2, 0.75, 1.55, 2.0, 3.3, 4.0, 6.05, 9.0]),
-                        min_size=1, max_size=3, unique=True))
+    kls = draw(
+        st.lists(
+            st.sampled_from([0.2, 0.75, 1.55, 2.0, 3.3, 4.0, 6.05, 9.0]),
+            min_size=1,
+            max_size=3,
+            unique=True,
+        )
+    )
     params = {"post_clearance": draw(st.floats(0.0, 1.0))}
     if draw(st.booleans()):
         params.update(ball_model="deceleration", deceleration=draw(st.floats(0.05, 3.0)))

@@ -39,7 +39,9 @@ def test_half_integer_radius_boundaries() -> None:
 def test_round_to_six_places() -> None:
     """0.3 / 0.1 = 2.9999999999999996: R rounds to 3, so d² = 6.25 bounds hold exactly."""
     offs = set(ring_offsets(0.3))
-    assert offs == {(a, b) for a in range(-4, 5) for b in range(-4, 5) if 6.25 <= a * a + b * b < 12.25}
+    assert offs == {
+        (a, b) for a in range(-4, 5) for b in range(-4, 5) if 6.25 <= a * a + b * b < 12.25
+    }
 
 
 @settings(max_examples=60, deadline=None)

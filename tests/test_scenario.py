@@ -55,7 +55,9 @@ def test_bad_scenario_raises_a_kickplan_error_naming_the_field(change: dict, fie
 )
 def test_valid_edge_cases_are_accepted(change: dict) -> None:
     s = parse_scenario(ref.bad_scenario(change, SPEC_EXAMPLE))
-    plan = Planner(s.kick_lengths, s.params, s.field, "admissible").plan(s.ball, s.teammates, s.opponents)
+    plan = Planner(s.kick_lengths, s.params, s.field, "admissible").plan(
+        s.ball, s.teammates, s.opponents
+    )
     assert plan.status in ("ok", "no_path")
 
 
@@ -63,8 +65,13 @@ def test_round_trip_and_defaults() -> None:
     s = parse_scenario(SPEC_EXAMPLE)
     assert parse_scenario(s.to_dict()) == s
     assert s.params == PlannerParams()  # the example's params are the SPEC defaults
-    assert parse_scenario({k: v for k, v in SPEC_EXAMPLE.items() if k != "params"}).params == PlannerParams()
-    assert parse_scenario(ref.bad_scenario({"kick_lengths": [4.0, 2.0, 4.0]}, SPEC_EXAMPLE)).kick_lengths == (
+    assert (
+        parse_scenario({k: v for k, v in SPEC_EXAMPLE.items() if k != "params"}).params
+        == PlannerParams()
+    )
+    assert parse_scenario(
+        ref.bad_scenario({"kick_lengths": [4.0, 2.0, 4.0]}, SPEC_EXAMPLE)
+    ).kick_lengths == (
         2.0,
         4.0,
     )
@@ -74,7 +81,11 @@ def test_files(tmp_path) -> None:
     good = tmp_path / "s.json"
     good.write_text(json.dumps(SPEC_EXAMPLE))
     assert load_scenario(good) == parse_scenario(SPEC_EXAMPLE)
-    for name, data in (("bad.json", b"{not json"), ("bin.json", b"\xff\xfe\x00"), ("empty.json", b"")):
+    for name, data in (
+        ("bad.json", b"{not json"),
+        ("bin.json", b"\xff\xfe\x00"),
+        ("empty.json", b""),
+    ):
         path = tmp_path / name
         path.write_bytes(data)
         with pytest.raises(KickplanError) as exc:
@@ -159,3 +170,12 @@ def test_planner_plan_rejects_robots_outside_the_border(teammates, opponents) ->
 def test_planner_plan_rejects_malformed_points(ball, teammates) -> None:
     with pytest.raises(KickplanError):
         Planner().plan(ball, teammates, [])
+
+
+def test_a_misspelt_required_key_is_named_with_what_was_written() -> None:
+    d = {k: v for k, v in SPEC_EXAMPLE.items() if k != "kick_lengths"}
+    d["kick_length"] = [4.0]
+    with pytest.raises(InvalidScenario) as info:
+        parse_scenario(d)
+    assert info.value.field == "kick_lengths"
+    assert "'kick_length'" in str(info.value)
