@@ -55,6 +55,15 @@ def _is_number(v: Any) -> bool:
 
 
 def _point(value: Any, name: str) -> Point:
+    # Fast path for the common [x, y] of plain floats: a batch validates
+    # thousands of points, so the general checks below run only when needed.
+    if (type(value) is list or type(value) is tuple) and len(value) == 2:
+        x, y = value
+        tx, ty = type(x), type(y)
+        if (tx is float or tx is int) and (ty is float or ty is int):
+            fx, fy = float(x), float(y)
+            if math.isfinite(fx) and math.isfinite(fy):
+                return (fx, fy)
     if (
         not isinstance(value, list | tuple | np.ndarray)
         or len(value) != 2
