@@ -12,6 +12,7 @@ __all__ = [
     "BALL_GEOM",
     "BALL_JOINT",
     "TURF_BODY",
+    "MARKINGS_BODY",
     "TURF_GEOM",
     "CAMERA_BROADCAST",
     "CAMERA_TOP",
@@ -31,6 +32,8 @@ BALL_JOINT = "ball"
 #: from the generic collision pass and replaced by one explicit condim-6 pair.
 TURF_BODY = "turf"
 TURF_GEOM = "turf"
+#: Static body with the draw-only field markings (stripes, lines, surround).
+MARKINGS_BODY = "markings"
 
 CAMERA_BROADCAST = "broadcast"
 CAMERA_TOP = "top"

@@ -3,9 +3,10 @@
 Layout, in the field frame (SPEC section 1):
 
 * ``turf``: a static body holding the ground plane, which covers the field and
-  its border strip (for collisions the plane is infinite). Mowing stripes and
-  white lines are visual-only boxes (``contype = conaffinity = 0``) a few
-  millimetres thick, centred on the nominal line coordinates.
+  its border strip (for collisions the plane is infinite).
+* ``markings``: a static body with the draw-only geoms (``contype = conaffinity
+  = 0``): mowing stripes, white lines a few millimetres thick centred on the
+  nominal line coordinates, and the floor around the border.
 * ``goal_opponent`` (x > 0) and ``goal_own`` (x < 0): static bodies with two
   posts and a crossbar (hard collision geoms) and a net (back, sides and roof:
   collision boxes with a soft, strongly damped contact that stops the ball).
@@ -27,9 +28,7 @@ from sim_mujoco.turf import TurfConfig
 
 __all__ = ["add_pitch", "field_spec", "POST_RADIUS", "LINE_HEIGHT", "CIRCLE_SEGMENTS"]
 
-POST_RADIUS = (
-    0.05  # [m] KidSize posts are 0.1 m across, as wide as... the goal line is thinner; fine.
-)
+POST_RADIUS = 0.05  # [m] KidSize goal posts are 0.1 m across
 LINE_HEIGHT = 0.002  # [m] thickness of painted lines; they never touch anything
 STRIPE_HEIGHT = 0.001  # [m] mowing stripes lie under the lines
 NET_HALF_THICKNESS = 0.02  # [m] thick enough that a fast ball cannot tunnel through
@@ -238,8 +237,12 @@ def add_pitch(spec, f: Field = DEFAULT_FIELD, turf: TurfConfig | None = None) ->
         priority=1,
         friction=[turf.foot_friction, 0.005, 0.0001],
     )
+    # Draw-only geoms live in a body of their own: MuJoCo filters collisions per
+    # body pair first and then per geom pair, so ~100 markings in the turf body
+    # would be scanned against every robot body standing on it, every step.
+    markings = spec.worldbody.add_body(name=names.MARKINGS_BODY)
     # Floor beyond the border strip, drawn only (the turf plane is infinite for collisions).
-    body.add_geom(
+    markings.add_geom(
         name="surround",
         type=mujoco.mjtGeom.mjGEOM_PLANE,
         size=[outer_hl + 6.0, outer_hw + 6.0, 0.05],
@@ -249,8 +252,8 @@ def add_pitch(spec, f: Field = DEFAULT_FIELD, turf: TurfConfig | None = None) ->
         conaffinity=0,
         group=2,
     )
-    _stripes(body, f, turf)
-    _lines(body, line_d, f)
+    _stripes(markings, f, turf)
+    _lines(markings, line_d, f)
     _goal(spec, frame_d, net_d, f, "opponent", 1.0)
     _goal(spec, frame_d, net_d, f, "own", -1.0)
     _cameras(spec, f)

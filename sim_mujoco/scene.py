@@ -133,6 +133,12 @@ def configure_options(spec, timestep: float) -> None:
     spec.option.cone = mujoco.mjtCone.mjCONE_ELLIPTIC
     # implicitfast integrates the servos' joint damping stably at 2 ms.
     spec.option.integrator = mujoco.mjtIntegrator.mjINT_IMPLICITFAST
+    # One Newton solve over the whole scene instead of one per constraint island
+    # (each robot is an island): measured 4 % faster alone and about 10 % more
+    # with sensors skipped between control ticks on the 4 + 4 match scene, with
+    # the same solution to the solver tolerance (trunks within 0.2 mm after a
+    # 3 s walk of 8 robots). See benchmarks/bench_world.py.
+    spec.option.disableflags |= mujoco.mjtDisableBit.mjDSBL_ISLAND
 
 
 def _base_spec(scenario_field, config: SceneConfig, timestep: float, ball_xy):

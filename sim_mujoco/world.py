@@ -162,27 +162,45 @@ class World:
     def step(self, n: int = 1) -> None:
         """Advance ``n`` physics steps, recording ball touches.
 
+        ``data.sensordata`` afterwards is exactly what stepping one by one gives;
+        the steps before the last skip sensor evaluation (see :meth:`_advance`).
+
         Raises:
             PhysicsUnstable: MuJoCo raised a warning or the state is not finite.
         """
-        mj, m, d = self._mj, self.model, self.data
         if self.config.check_every_step and self.robot_names:
             left = n
             while left > 0:
                 # While no robot can reach the ball within k steps, step k at once in C.
-                k = min(left, self._steps_without_touch())
-                if k > 1:
-                    mj.mj_step(m, d, nstep=k)
-                else:
-                    k = 1
-                    mj.mj_step(m, d)
+                k = max(1, min(left, self._steps_without_touch()))
+                self._advance(k, last=k == left)
                 self._update_touch()
                 left -= k
-        else:
-            mj.mj_step(m, d, nstep=n)
+        elif n > 0:
+            self._advance(n, last=True)
             if self.robot_names:
                 self._update_touch()
         self.check()
+
+    def _advance(self, k: int, last: bool) -> None:
+        """``k`` physics steps; sensors are evaluated only in the final one when ``last``.
+
+        Sensors never feed back into the dynamics, and nobody can read
+        ``sensordata`` between the steps of one :meth:`step` call, so skipping them
+        changes no state; it saves the accelerometers' ``mj_rnePostConstraint``
+        pass and the touch sensors' contact scans (about 5 % of a match-scene step).
+        """
+        mj, m, d = self._mj, self.model, self.data
+        quiet = k - 1 if last else k
+        if quiet > 0:
+            flags = m.opt.disableflags
+            m.opt.disableflags = flags | mj.mjtDisableBit.mjDSBL_SENSOR
+            try:
+                mj.mj_step(m, d, nstep=quiet)
+            finally:
+                m.opt.disableflags = flags
+        if last:
+            mj.mj_step(m, d)
 
     def run(self, duration: float) -> int:
         """Step for ``duration`` [s] (rounded to whole steps); returns the number of steps."""

@@ -35,6 +35,8 @@
     <light name="sun" pos="0 0 12" dir="0.268328 0.357771 -0.894427" diffuse="0.75 0.75 0.75" specular="0.1 0.1 0.1" type="directional"/>
     <body name="turf">
       <geom name="turf" size="5.5 4 0.05" type="plane" priority="1" material="turf"/>
+    </body>
+    <body name="markings">
       <geom name="surround" size="11.5 10 0.05" pos="0 0 -0.002" type="plane" contype="0" conaffinity="0" group="2" material="surround"/>
       <geom name="stripe_0" size="0.25 3 0.0005" pos="-4.25 0 0.0005" type="box" contype="0" conaffinity="0" group="2" rgba="0.17 0.45 0.17 1"/>
       <geom name="stripe_2" size="0.25 3 0.0005" pos="-3.25 0 0.0005" type="box" contype="0" conaffinity="0" group="2" rgba="0.17 0.45 0.17 1"/>
