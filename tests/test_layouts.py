@@ -61,3 +61,20 @@ def test_ball_offset_is_a_parameter():
 def test_unknown_layout_lists_the_choices():
     with pytest.raises(GameError, match="layout: unknown layout 'corner'; choose random, attack"):
         make_layout("corner", 0)
+
+
+def test_uniform_draws_are_numpys_uniform():
+    """_uniform skips numpy's argument checks but gives rng.uniform's numbers, bit for bit."""
+    import numpy as np
+
+    from kickplan.game import layouts
+
+    for seed in range(200):
+        a, b = np.random.default_rng(seed), np.random.default_rng(seed)
+        x0, y0 = a.uniform(-5, 0, 2)
+        b.uniform(-5, 0, 2)
+        x1, y1 = x0 + seed / 7.0, y0 + seed / 3.0
+        expected = tuple(float(v) for v in a.uniform((x0, y0), (x1, y1)))
+        assert layouts._uniform(b, x0, x1, y0, y1) == expected
+    with pytest.raises(GameError, match="empty region"):
+        layouts._uniform(np.random.default_rng(0), 1.0, 0.0, 0.0, 1.0)

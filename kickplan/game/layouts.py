@@ -91,8 +91,16 @@ def layout_rng(seed: int, kind: str, index: int) -> np.random.Generator:
 
 
 def _uniform(rng: np.random.Generator, x0: float, x1: float, y0: float, y1: float) -> Point:
-    x, y = rng.uniform((x0, y0), (x1, y1))
-    return (float(x), float(y))
+    """A uniform point of [x0, x1] × [y0, y1].
+
+    The same numbers as ``rng.uniform((x0, y0), (x1, y1))`` (numpy computes
+    ``low + (high - low) * random()``), without its argument checks, which cost
+    most of a layout's time and matter to the gymnasium env's resets.
+    """
+    if x1 < x0 or y1 < y0:
+        raise GameError("field", f"empty region [{x0}, {x1}] x [{y0}, {y1}] for a layout")
+    u, v = rng.random(2)
+    return (x0 + (x1 - x0) * float(u), y0 + (y1 - y0) * float(v))
 
 
 def _ball_near(rng: np.random.Generator, robot: Point, offset: float, f: Field) -> Point:
