@@ -11,6 +11,7 @@ from __future__ import annotations
 import ctypes.util
 import os
 import sys
+import warnings
 from collections.abc import Iterator
 from pathlib import Path
 
@@ -24,10 +25,29 @@ __all__ = ["select_gl_backend", "Renderer", "write_png", "VideoWriter", "DEFAULT
 DEFAULT_SIZE = (1280, 720)  # (width, height) [px]
 
 
+#: The values of ``MUJOCO_GL`` mujoco accepts; anything else makes ``import mujoco`` fail.
+#: (mujoco's rendering/classic/gl_context.py; glx, wgl and cgl exist on one platform each.)
+GL_BACKENDS = (
+    *("egl", "osmesa", "glfw", "glx", "wgl", "cgl"),
+    *("enable", "enabled", "on", "true", "1"),
+    *("disable", "disabled", "off", "false", "0"),
+)
+
+
 def select_gl_backend() -> str:
-    """Choose ``MUJOCO_GL`` for headless rendering; returns the backend in effect."""
+    """Choose ``MUJOCO_GL`` for headless rendering; returns the backend in effect.
+
+    Raises:
+        RenderUnavailable: ``MUJOCO_GL`` names no backend mujoco knows (importing
+            mujoco would fail with a traceback).
+    """
     chosen = os.environ.get("MUJOCO_GL")
     if chosen:
+        if chosen.lower().strip() not in GL_BACKENDS:
+            raise RenderUnavailable(
+                f"MUJOCO_GL={chosen} is not an OpenGL backend mujoco knows; "
+                "use egl (GPU or Mesa) or osmesa (software), or unset it"
+            )
         return chosen
     if "mujoco" in sys.modules:
         # Too late to choose: mujoco read MUJOCO_GL at import. Report what it will use.
@@ -55,7 +75,11 @@ class Renderer:
         width = min(width, int(model.vis.global_.offwidth))
         height = min(height, int(model.vis.global_.offheight))
         try:
-            self._renderer = mujoco.Renderer(model, height=height, width=width)
+            # glfw (MUJOCO_GL=glfw without a display) warns before failing; the
+            # error below says it all in one line.
+            with warnings.catch_warnings():
+                warnings.simplefilter("ignore")
+                self._renderer = mujoco.Renderer(model, height=height, width=width)
         except Exception as exc:
             backend = os.environ.get("MUJOCO_GL", "unset")
             raise RenderUnavailable(

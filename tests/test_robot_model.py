@@ -186,3 +186,105 @@ def test_placo_and_mujoco_agree_on_the_kinematics(placo_robot) -> None:
         b = model.body(frame).id
         p_mj = R_mj.T @ (data.xpos[b] - data.xpos[model.body(c.TRUNK).id])
         assert p_placo == pytest.approx(p_mj, abs=1e-6)
+
+
+def test_height_measured_from_the_geoms_is_kid_size() -> None:
+    """Sole to top of the head with straight legs, from the compiled geoms (not the constants)."""
+    model = mujoco.MjModel.from_xml_path(str(kidsize.mjcf_path()))
+    data = mujoco.MjData(model)
+    mujoco.mj_kinematics(model, data)  # qpos0: straight legs, arms down
+    top, bottom = -math.inf, math.inf
+    for g in range(model.ngeom):
+        centre, half = model.geom_aabb[g, :3], model.geom_aabb[g, 3:]
+        rot = data.geom_xmat[g].reshape(3, 3)
+        for corner in np.array(np.meshgrid(*[[-1, 1]] * 3)).T.reshape(-1, 3):
+            z = (rot @ (centre + corner * half) + data.geom_xpos[g])[2]
+            top, bottom = max(top, z), min(bottom, z)
+    assert 0.65 <= top - bottom <= 0.75
+    assert top - bottom == pytest.approx(c.HEIGHT, abs=0.005)
+    assert 4.5 <= float(model.body_mass.sum()) <= 6.0
+
+
+def test_servo_classes_follow_the_issue_figures() -> None:
+    """Legs MX-106 (8-10 N m), arms and head MX-64 (6-7 N m); damping = stall / no-load speed."""
+    model, _ = _scene()
+    for i, name in enumerate(c.JOINT_NAMES):
+        limit = model.actuator_forcerange[i]
+        assert limit[0] == -limit[1]
+        low, high = (8.0, 10.0) if name in c.LEG_JOINTS else (6.0, 7.0)
+        assert low <= limit[1] <= high, name
+        servo = c.JOINT_SERVO[name]
+        assert servo.damping == pytest.approx(servo.stall_torque / servo.no_load_speed)
+        dof = model.joint(name).dofadr[0]
+        assert model.dof_armature[dof] > 0 and model.dof_frictionloss[dof] > 0
+    assert 5.0 <= c.MX106.no_load_speed <= 6.0
+    assert set(c.LEG_JOINTS) | set(c.ARM_JOINTS) | set(c.HEAD_JOINTS) == set(c.JOINT_NAMES)
+
+
+def test_joint_ranges_are_those_of_a_real_robot() -> None:
+    model, _ = _scene()
+    for name in c.JOINT_NAMES:
+        lo, hi = model.jnt_range[model.joint(name).id]
+        assert -math.pi <= lo < hi <= math.pi, name
+        assert lo <= c.STAND_POSE.get(name, 0.0) <= hi, name
+    # A knee only bends one way; ankles and hip rolls move far less than a full turn.
+    knee = model.jnt_range[model.joint(c.joint("left", "knee")).id]
+    assert knee[0] >= 0.0
+    for part in ("ankle_roll", "hip_roll"):
+        lo, hi = model.jnt_range[model.joint(c.joint("left", part)).id]
+        assert hi - lo < 2.0, part
+
+
+def test_imu_and_foot_sensors_sit_where_a_robot_has_them() -> None:
+    model, data = _scene()
+    trunk = model.body(c.TRUNK).id
+    imu = model.site(c.IMU_SITE).id
+    assert model.site_bodyid[imu] == trunk
+    kinds = {
+        c.GYRO_SENSOR: mujoco.mjtSensor.mjSENS_GYRO,
+        c.ACCEL_SENSOR: mujoco.mjtSensor.mjSENS_ACCELEROMETER,
+        c.LEFT_FOOT_TOUCH_SENSOR: mujoco.mjtSensor.mjSENS_TOUCH,
+        c.RIGHT_FOOT_TOUCH_SENSOR: mujoco.mjtSensor.mjSENS_TOUCH,
+    }
+    for name, kind in kinds.items():
+        s = model.sensor(name)
+        assert s.type[0] == kind, name
+    assert model.sensor(c.GYRO_SENSOR).objid[0] == imu
+    assert model.sensor(c.ACCEL_SENSOR).objid[0] == imu
+    for sensor, foot in (
+        (c.LEFT_FOOT_TOUCH_SENSOR, c.LEFT_FOOT_GEOM),
+        (c.RIGHT_FOOT_TOUCH_SENSOR, c.RIGHT_FOOT_GEOM),
+    ):
+        site = model.sensor(sensor).objid[0]
+        assert model.site_bodyid[site] == model.geom_bodyid[model.geom(foot).id]
+    mujoco.mj_step(model, data, nstep=round(0.5 / model.opt.timestep))
+    # Standing still, the accelerometer reads gravity upwards and the gyro nothing.
+    assert data.sensor(c.ACCEL_SENSOR).data[2] == pytest.approx(9.81, abs=0.3)
+    assert np.abs(data.sensor(c.GYRO_SENSOR).data).max() < 0.05
+
+
+@pytest.mark.parametrize(("part", "servo"), [("knee", c.MX106), ("elbow", c.MX64)])
+def test_a_joint_with_a_far_target_moves_at_about_the_servos_no_load_speed(part, servo) -> None:
+    """The speed limit is in the model: damping (back-EMF) caps the speed at full torque."""
+    spec = kidsize.robot_spec()
+    trunk = spec.body(c.TRUNK)
+    spec.delete(trunk.first_joint())  # hang the robot in the air, trunk fixed
+    trunk.pos = [0.0, 0.0, 1.0]
+    spec.option.integrator = mujoco.mjtIntegrator.mjINT_IMPLICITFAST  # as in scene.xml
+    model = spec.compile()
+    data = mujoco.MjData(model)
+    name = c.joint("left", part)
+    i = list(c.JOINT_NAMES).index(name)
+    lo, hi = c.JOINT_RANGES[name]
+    start, goal = (lo, hi) if part == "knee" else (hi, lo)
+    stand = [c.STAND_POSE.get(n, 0.0) for n in c.JOINT_NAMES]
+    data.qpos[:] = stand  # every other joint already at its target: no coupled swing
+    data.qpos[model.joint(name).qposadr[0]] = start
+    data.ctrl[:] = stand
+    data.ctrl[i] = goal
+    dof = model.joint(name).dofadr[0]
+    peak = 0.0
+    for _ in range(round(0.4 / model.opt.timestep)):
+        mujoco.mj_step(model, data)
+        peak = max(peak, abs(float(data.qvel[dof])))
+    assert 0.85 * servo.no_load_speed < peak < 1.02 * servo.no_load_speed

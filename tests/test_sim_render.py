@@ -23,12 +23,14 @@ SCENARIO = {
 }
 
 
-def _run(tmp_path, *extra):
+def _run(tmp_path, *extra, gl=None):
     scenario = tmp_path / "scenario.json"
     scenario.write_text(json.dumps(SCENARIO))
     env = {
-        k: v for k, v in os.environ.items() if k != "MUJOCO_GL"
+        k: v for k, v in os.environ.items() if k not in ("MUJOCO_GL", "DISPLAY")
     }  # let kickplan choose EGL/OSMesa
+    if gl is not None:
+        env["MUJOCO_GL"] = gl
     code = "import sys; from kickplan.cli.main import main; sys.exit(main(sys.argv[1:]))"
     return subprocess.run(
         [
@@ -93,3 +95,31 @@ def test_gif_video(tmp_path):
     frames = iio.imread(gif, index=None)
     assert frames.shape[0] == 2
     assert not np.array_equal(frames[0], frames[-1]) or frames.shape[0] == 1
+
+
+def test_mp4_video(tmp_path):
+    mp4 = tmp_path / "clip.mp4"
+    proc = _run(
+        tmp_path, "--video", str(mp4), "--duration", "0.2", "--fps", "10", "--size", "160x96"
+    )
+    _skip_without_gl(proc)
+    assert proc.returncode == 0, proc.stderr
+    import imageio.v3 as iio
+
+    assert iio.imread(mp4, index=None).shape[1:] == (96, 160, 3)
+
+
+@pytest.mark.parametrize(
+    ("gl", "message"),
+    [
+        # glfw needs a display: there is none in a headless run.
+        ("glfw", "kickplan scene: error: no OpenGL for headless rendering (MUJOCO_GL=glfw): "),
+        ("nonsense", "kickplan scene: error: MUJOCO_GL=nonsense is not an OpenGL backend"),
+    ],
+)
+def test_no_usable_gl_is_a_one_line_error(tmp_path, gl, message):
+    proc = _run(tmp_path, "--frame", str(tmp_path / "f.png"), gl=gl)
+    assert proc.returncode == 2
+    assert proc.stderr.startswith(message)
+    assert proc.stderr.count("\n") == 1
+    assert not (tmp_path / "f.png").exists()

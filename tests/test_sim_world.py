@@ -158,3 +158,51 @@ def test_world_without_robots_is_a_ball_on_the_field():
     w.set_ball(velocity=(1.0, 0.0))
     w.run(1.0)
     assert 0.3 < w.ball_state().position[0] < 1.0
+
+
+def test_a_mujoco_warning_raises_physics_unstable(world):
+    # A finite but absurd position: MuJoCo warns (BADQPOS) and resets its data.
+    world.data.qpos[world._ball_qpos + 2] = 1e12
+    with pytest.raises(PhysicsUnstable, match=r"MuJoCo warnings \{'BADQPOS': 1\}"):
+        world.step(1)
+
+
+def test_stepping_in_batches_matches_single_steps_bit_for_bit(world):
+    """Sensors skipped between the steps of one call change neither state nor sensordata."""
+    other = mujoco.MjData(world.model)
+    mujoco.mj_resetDataKeyframe(world.model, other, world.model.key("initial").id)
+    mujoco.mj_forward(world.model, other)
+    rng = np.random.default_rng(3)
+    for _ in range(5):
+        targets = world.stand_targets() + rng.normal(0.0, 0.05, 20)
+        world.set_targets("ours_0", targets)
+        other.ctrl[:] = world.data.ctrl
+        world.step(10)
+        for _ in range(10):
+            mujoco.mj_step(world.model, other)
+        assert np.array_equal(world.data.qpos, other.qpos)
+        assert np.array_equal(world.data.sensordata, other.sensordata)
+    assert not world.model.opt.disableflags & mujoco.mjtDisableBit.mjDSBL_SENSOR
+
+
+def test_scene_keeps_the_robot_models_timestep_and_the_elliptic_cone(world):
+    opt = world.model.opt
+    assert opt.timestep == world.scene.template.timestep == 0.002
+    assert opt.cone == mujoco.mjtCone.mjCONE_ELLIPTIC
+    assert opt.integrator == mujoco.mjtIntegrator.mjINT_IMPLICITFAST
+    assert opt.solver == mujoco.mjtSolver.mjSOL_NEWTON
+
+
+def test_the_goal_net_stops_a_shot():
+    scenario = parse_scenario(
+        {"ball": [3.0, 0.3], "teammates": [[-1.0, 0.0]], "opponents": [], "kick_lengths": [2.0]}
+    )
+    w = World.from_scenario(scenario, SceneConfig(with_robots=False))
+    f = w.field
+    w.set_ball(velocity=(8.0, 0.0))
+    w.run(2.0)
+    x, y, _ = w.ball_state().position
+    assert w.ball_status() == BallStatus.GOAL_OPPONENT
+    assert f.half_length < x < f.half_length + f.goal_depth
+    assert abs(y) < f.goal_half_width
+    assert math.hypot(*w.ball_state().velocity[:2]) < 0.5
