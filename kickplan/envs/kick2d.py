@@ -9,6 +9,7 @@ import gymnasium as gym
 import numpy as np
 
 from kickplan.envs.actions import KickActions
+from kickplan.envs.episodes import EpisodeCursor, check_reset_options
 from kickplan.envs.errors import EnvOptionError, EpisodeOver, UnknownOption
 from kickplan.envs.observation import ObservationLayout
 from kickplan.envs.options import RewardConfig, check_kick_lengths, override, with_ball_model
@@ -22,8 +23,6 @@ __all__ = ["KickPlan2DEnv", "MAX_KICKS"]
 #: An episode is truncated after this many kicks (``kickplan.game.play``'s bound;
 #: the time cap ends every real game long before).
 MAX_KICKS = 10_000
-
-_RESET_OPTIONS = ("layout_index", "layout")
 
 
 class KickPlan2DEnv(gym.Env):
@@ -142,8 +141,7 @@ class KickPlan2DEnv(gym.Env):
         self._raster: Any = None
         self._game: Game | None = None
         self._over = True
-        self._run_seed: int | None = None
-        self._next_index = 0
+        self._cursor = EpisodeCursor()
         self._index = 0
         self._last_kick: KickOutcome | None = None
 
@@ -152,32 +150,20 @@ class KickPlan2DEnv(gym.Env):
         self, *, seed: int | None = None, options: dict[str, Any] | None = None
     ) -> tuple[np.ndarray, dict[str, Any]]:
         super().reset(seed=seed)
-        opts = dict(options or {})
-        unknown = sorted(set(opts) - set(_RESET_OPTIONS))
-        if unknown:
-            raise UnknownOption("reset", unknown, list(_RESET_OPTIONS))
-        if seed is not None:
-            self._run_seed, self._next_index = int(seed), 0
-        elif self._run_seed is None:
-            self._run_seed, self._next_index = int(self.np_random.integers(2**31)), 0
-        if "layout_index" in opts:
-            k = opts["layout_index"]
-            if isinstance(k, bool) or not isinstance(k, int | np.integer) or k < 0:
-                raise EnvOptionError("layout_index", f"must be an integer >= 0, got {k!r}")
-            self._next_index = int(k)
+        opts = check_reset_options(options)
+        self._cursor.start(seed, self.np_random, opts.get("layout_index"))
         skipped: list[dict[str, Any]] = []
         custom = opts.get("layout")
         if custom is not None and not isinstance(custom, Layout):
             raise EnvOptionError("layout", f"expected a kickplan.game.Layout, got {custom!r}")
         while True:
-            k = self._next_index
-            self._next_index += 1
+            k = self._cursor.take()
             if custom is not None:
                 layout = custom
-                rng = np.random.default_rng([self._run_seed, 0, k])
+                rng = np.random.default_rng([self._cursor.seed, 0, k])
             else:
                 layout = self._make_layout(k)
-                rng = game_rng(self._run_seed, self.layout_kind, k)
+                rng = game_rng(self._cursor.seed, self.layout_kind, k)
             self._check_fits(layout)
             game = Game(self.config, layout, rng)
             if not game.done:
@@ -248,9 +234,9 @@ class KickPlan2DEnv(gym.Env):
 
     def _make_layout(self, index: int) -> Layout:
         c = self.config
-        assert self._run_seed is not None
+        seed = self._cursor.seed
         return make_layout(
-            self.layout_kind, index, self._run_seed, self.ball_offset, c.field, c.goalkeeper_depth
+            self.layout_kind, index, seed, self.ball_offset, c.field, c.goalkeeper_depth
         )
 
     def _check_fits(self, layout: Layout) -> None:
@@ -282,7 +268,7 @@ class KickPlan2DEnv(gym.Env):
         info = g.metrics
         info["layout"] = g.layout.kind
         info["layout_index"] = self._index
-        info["seed"] = self._run_seed
+        info["seed"] = self._cursor.seed
         return info
 
 

@@ -49,13 +49,19 @@ class RewardConfig:
                 raise EnvOptionError(f"reward.{f.name}", f"must be a finite number, got {v!r}")
 
     def outcome_reward(self, event: str) -> float:
-        """The outcome part for a kick that ended with ``event`` (``rest``: 0)."""
+        """The outcome part for a kick that ended with ``event`` (``rest``: 0).
+
+        The physics env's own ends (``fall``: our robots fell; ``error``: the
+        kicker missed the ball three times or a controller gave up) earn ``out``'s
+        reward: the ball is lost without an opponent winning it.
+        """
+        if event == "rest":
+            return 0.0
         return {
             "goal": self.goal,
             "interception": self.interception,
-            "out": self.out,
             "timeout": self.timeout,
-        }.get(event, 0.0)
+        }.get(event, self.out)
 
 
 def with_ball_model(params: PlannerParams, ball_model: Any) -> PlannerParams:
