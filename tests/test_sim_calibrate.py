@@ -80,3 +80,50 @@ def test_from_dir_without_trajectories_is_an_input_error(tmp_path, capsys):
 def test_bad_options_exit_2(tmp_path, capsys, args, message):
     assert main(["calibrate", "ball", "--out", str(tmp_path), *args]) == 2
     assert capsys.readouterr().err == f"kickplan calibrate: error: {message}\n"
+
+
+def test_seed_picks_the_launch_directions(calibration, tmp_path, capsys):
+    _, first = calibration
+    assert first["seed"] == 1
+    assert main(["calibrate", "ball", "--json", "--out", str(tmp_path), "--seed", "2", *FAST]) == 0
+    other = json.loads(capsys.readouterr().out)
+    assert other["launches"]["directions_rad"] != first["launches"]["directions_rad"]
+    assert other["fitted_deceleration"] == pytest.approx(0.5, rel=0.03)
+
+
+def test_progress_bar_on_a_terminal(tmp_path):
+    """A tqdm bar on stderr when it is a terminal (a pseudo-terminal here)."""
+    import fcntl
+    import os
+    import pty
+    import struct
+    import subprocess
+    import sys
+    import termios
+
+    leader, follower = pty.openpty()
+    # A terminal 100 columns wide: tqdm draws nothing on a 0-column one.
+    fcntl.ioctl(follower, termios.TIOCSWINSZ, struct.pack("HHHH", 24, 100, 0, 0))
+    code = "import sys; from kickplan.cli.main import main; sys.exit(main(sys.argv[1:]))"
+    args = ["calibrate", "ball", "--out", str(tmp_path), "--speeds", "1,2", "--directions", "1"]
+    proc = subprocess.run(
+        [sys.executable, "-c", code, *args],
+        stdout=subprocess.PIPE,
+        stderr=follower,
+        timeout=120,
+    )
+    os.close(follower)
+    chunks = []
+    while True:
+        try:
+            data = os.read(leader, 65536)
+        except OSError:  # the terminal closes once the child has gone
+            break
+        if not data:
+            break
+        chunks.append(data)
+    os.close(leader)
+    assert proc.returncode == 0
+    bar = b"".join(chunks).decode(errors="replace")
+    assert "launches" in bar and "100%" in bar
+    assert "fitted" in proc.stdout.decode()

@@ -213,3 +213,61 @@ def test_goalkeeper_may_stand_in_its_goal():
     d = dict(SPEC_EXAMPLE, opponents=[[4.8, 0.0]], opponent_goalkeeper=0)
     scene = build_scene(parse_scenario(d))
     assert scene.robots[-1].goalkeeper and scene.robots[-1].position == (4.8, 0.0)
+
+
+def test_written_scene_steps_one_second_from_its_keyframe_without_warnings(loaded):
+    _, model = loaded
+    data = mujoco.MjData(model)
+    mujoco.mj_resetDataKeyframe(model, data, model.key(INITIAL_KEY).id)
+    mujoco.mj_step(model, data, nstep=round(1.0 / model.opt.timestep))
+    assert [w.number for w in data.warning] == [0] * len(data.warning)
+    for r in ROBOTS:
+        up = data.xmat[model.body(f"{r}/trunk").id][8]  # z of the trunk's z axis
+        assert up > math.cos(0.1)
+    np.testing.assert_allclose(data.xpos[model.body("ball").id][:2], [-3.0, 0.2], atol=1e-4)
+
+
+@pytest.mark.parametrize(
+    ("change", "message"),
+    [
+        (
+            {"opponents": [[0.0, 1.6]], "opponent_goalkeeper": None},
+            "kickplan scene: error: opponents[0]: robot at (0.0, 1.6) overlaps teammates[1] at "
+            "(0.0, 1.5)",
+        ),
+        (
+            {"opponents": [[0.0, 4.5]], "opponent_goalkeeper": None},
+            "kickplan scene: error: opponents[0]: (0.0, 4.5) is outside the field and its 1.0 m "
+            "border strip",
+        ),
+    ],
+)
+def test_cli_scene_bad_placements_exit_2_with_one_line(tmp_path, capsys, change, message):
+    p = tmp_path / "bad.json"
+    p.write_text(json.dumps(dict(SPEC_EXAMPLE, **change)))
+    assert main(["scene", str(p), "--out", str(tmp_path / "s.xml")]) == 2
+    err = capsys.readouterr().err
+    assert err.startswith(message)
+    assert err.count("\n") == 1
+    assert not (tmp_path / "s.xml").exists()
+
+
+def test_cli_scene_unreadable_robot_file_exits_2(scenario_file, tmp_path, capsys):
+    bad = tmp_path / "robot.xml"
+    bad.write_text("<mujoco><worldbody><body>")  # truncated XML
+    assert (
+        main(
+            [
+                "scene",
+                str(scenario_file),
+                "--out",
+                str(tmp_path / "s.xml"),
+                "--robot-model",
+                str(bad),
+            ]
+        )
+        == 2
+    )
+    err = capsys.readouterr().err
+    assert err.startswith(f"kickplan scene: error: robot_model: cannot load {bad}: ")
+    assert err.count("\n") == 1
