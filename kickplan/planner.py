@@ -85,9 +85,28 @@ class Planner:
         opponents: Sequence[PointLike] = (),
     ) -> Plan:
         """Plan from positions in the field frame [m]; the closest team-mate kicks first."""
-        (bx, by), mate_pts, opp_pts = validate_positions(
+        ball_xy, mate_pts, opp_pts = validate_positions(
             ball, teammates, opponents, self.field, self.params.cell
         )
+        return self._plan_valid(ball_xy, mate_pts, opp_pts)
+
+    def plan_scenario(self, scenario: Scenario) -> Plan:
+        """Plan a :class:`~kickplan.scenario.Scenario`'s positions with this planner.
+
+        A scenario checked its positions when it was made; they are checked again
+        only when it was made for another field or cell size than this planner's.
+        """
+        if scenario.field != self.field or scenario.params.cell != self.params.cell:
+            return self.plan(scenario.ball, scenario.teammates, scenario.opponents)
+        return self._plan_valid(scenario.ball, scenario.teammates, scenario.opponents)
+
+    def _plan_valid(
+        self,
+        ball_xy: tuple[float, float],
+        mate_pts: Sequence[tuple[float, float]],
+        opp_pts: Sequence[tuple[float, float]],
+    ) -> Plan:
+        bx, by = ball_xy
         mates = np.array(mate_pts, dtype=np.float64).reshape(-1, 2)
         opps = np.array(opp_pts, dtype=np.float64).reshape(-1, 2)
         p = self.params
@@ -207,7 +226,7 @@ class Planner:
 def plan_scenario(scenario: Scenario, heuristic: str = "paper") -> Plan:
     """Plan a validated :class:`~kickplan.scenario.Scenario`."""
     planner = Planner(scenario.kick_lengths, scenario.params, scenario.field, heuristic)
-    return planner.plan(scenario.ball, scenario.teammates, scenario.opponents)
+    return planner.plan_scenario(scenario)
 
 
 def plan_attack(

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 import json
 import math
 
@@ -179,3 +180,16 @@ def test_a_misspelt_required_key_is_named_with_what_was_written() -> None:
         parse_scenario(d)
     assert info.value.field == "kick_lengths"
     assert "'kick_length'" in str(info.value)
+
+
+def test_planner_plan_scenario_matches_plan_from_positions() -> None:
+    s = parse_scenario(SPEC_EXAMPLE)
+    planner = Planner(s.kick_lengths, s.params, s.field)
+    by_scenario = planner.plan_scenario(s)
+    by_positions = planner.plan(s.ball, s.teammates, s.opponents)
+    assert by_scenario.kicks == by_positions.kicks
+    assert by_scenario.cost == by_positions.cost
+    # A planner for a smaller field re-checks the scenario's positions.
+    small = Planner(s.kick_lengths, s.params, dataclasses.replace(s.field, length=4.0))
+    with pytest.raises(InvalidScenario):
+        small.plan_scenario(s)

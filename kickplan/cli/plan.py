@@ -113,7 +113,7 @@ class _PlannerCache:
                 scenario.kick_lengths, scenario.params, scenario.field, self.heuristic
             )
             self._cache[key] = planner
-        return planner.plan(scenario.ball, scenario.teammates, scenario.opponents)
+        return planner.plan_scenario(scenario)
 
 
 def _open_batch(name: str) -> TextIO:
