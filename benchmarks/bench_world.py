@@ -16,8 +16,9 @@
 Each figure is the median of ``--repeats`` runs after a warm-up, in wall-clock
 time and in this thread's CPU time (``time.thread_time``). On a shared machine
 the wall figure drops whenever other processes take the core; the CPU figure
-counts only the time this thread ran, so it is the one that says what the
-simulation costs (cache sharing with other jobs still slows it a little). Run:
+counts only the time this thread ran (cache and SMT sharing with other jobs
+still slow it). For the match scene the fastest tenth of many 50-step chunks is
+printed too: the speed on a core nobody else used meanwhile. Run:
 
     python benchmarks/bench_world.py [--repeats 5] [--seconds 2] [--timestep DT]
         [--walk 3] [--json]
@@ -129,8 +130,16 @@ def bench_match(repeats: int, seconds: float, timestep: float | None) -> dict:
     for _ in range(repeats):
         api.append(_timed(lambda: world.step(n)))
         raw.append(_timed(lambda: mujoco.mj_step(world.model, world.data, nstep=n)))
+    # Short chunks: the fastest tenth shows the cost when no other process
+    # shared the core (CPU time alone still counts cache and SMT sharing).
+    chunk = 50
+    chunks = sorted(
+        _timed(lambda: world.step(chunk))[0] for _ in range(max(20, round(40 * seconds)))
+    )
+    fast = chunks[len(chunks) // 10]
     fallen = world.fallen_robots()
     return {
+        "world_step_fastest_tenth_x_real_time": chunk * world.timestep / fast,
         "robots": len(world.robot_names),
         "timestep": world.timestep,
         "nv": int(world.model.nv),
@@ -222,6 +231,10 @@ def _print(pinned: str, repeats: int, match: dict, walk, launches: dict, threade
             f"{match[key + '_cpu_steps_per_s']:6.0f} steps/s = "
             f"{match[key + '_cpu_x_real_time']:5.1f}x (target >= 20x)"
         )
+    print(
+        "  World.step, fastest tenth of 50-step chunks (an idle core): "
+        f"{match['world_step_fastest_tenth_x_real_time']:5.1f}x real time"
+    )
     print(f"  fallen after the runs: {match['fallen_after_run'] or 'none'}")
     prof = match["profile"]
     stages = ", ".join(f"{k} {v:.0f}%" for k, v in prof["stage_percent"].items() if v >= 0.5)

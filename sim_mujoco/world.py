@@ -211,7 +211,9 @@ class World:
     def check(self) -> None:
         """Raise :class:`PhysicsUnstable` on a new MuJoCo warning or a non-finite state."""
         d = self.data
-        counts = np.array([w.number for w in d.warning], dtype=np.int64)
+        # ``warning.number`` is one array read; iterating the warning structs
+        # costs about 0.2 ms, more than a physics step of the match scene.
+        counts = np.asarray(d.warning.number, dtype=np.int64)
         new = counts - self._warnings_seen
         if new.any():
             self._warnings_seen = counts
@@ -272,11 +274,16 @@ class World:
     def _steps_without_touch(self) -> int:
         """Steps during which no robot geom can possibly touch the ball (0 if one may now)."""
         d = self.data
-        ball = d.xpos[self._ball_body]
-        gap = np.min(np.linalg.norm(d.xpos[self._robot_bodies] - ball, axis=1)) - self._touch_radius
-        if gap <= 0.0:
+        rel = d.xpos[self._robot_bodies] - d.xpos[self._ball_body]
+        # In place and without np.linalg.norm/einsum: on 8 x 3 numbers their call
+        # overhead dominates.
+        nearest_sq = float(np.square(rel, out=rel).sum(axis=1).min())
+        gap = math.sqrt(nearest_sq) - self._touch_radius
+        if not gap > 0.0:  # also NaN: step singly, check() reports the state
             return 0
-        v_ball = float(np.linalg.norm(d.qvel[self._ball_qvel : self._ball_qvel + 3]))
+        b = self._ball_qvel
+        vx, vy, vz = d.qvel[b : b + 3]
+        v_ball = math.sqrt(float(vx * vx + vy * vy + vz * vz))
         steps = gap / ((v_ball + MAX_LIMB_SPEED) * self.timestep)
         return int(steps) if math.isfinite(steps) else 0
 
@@ -286,10 +293,10 @@ class World:
         touching = -1
         if n:
             g = d.contact.geom[:n]
-            hit = g == self._ball_geom
-            rows = hit.any(axis=1)
+            ball = self._ball_geom
+            rows = (g[:, 0] == ball) | (g[:, 1] == ball)
             if rows.any():
-                other = np.where(hit[rows, 0], g[rows, 1], g[rows, 0])
+                other = g[rows].sum(axis=1) - ball  # the geom of each pair that is not the ball
                 robots = self._geom_robot[other]
                 robots = robots[robots >= 0]
                 if robots.size:
