@@ -16,7 +16,13 @@ from .behaviours import (
     GoToPose,
     Status,
 )
-from .errors import ControllerError, KickLengthOutOfRange, KickTableError, WalkPlanningError
+from .errors import (
+    ControllerError,
+    KickLengthOutOfRange,
+    KickTableError,
+    TargetOffField,
+    WalkPlanningError,
+)
 from .kick import KickConfig, KickController
 from .kick_table import KickPlan, KickTable, KickTableRow
 from .observation import Observation, Pose2D, wrap_angle
@@ -38,6 +44,7 @@ __all__ = [
     "ControllerError",
     "KickLengthOutOfRange",
     "KickTableError",
+    "TargetOffField",
     "WalkPlanningError",
     "Observation",
     "Pose2D",

@@ -5,7 +5,10 @@ Each behaviour owns a :class:`WalkController` (and the kicker a
 know about the game (the ball's position in the field frame) at every control
 tick, and returns actuator targets. Its :attr:`status` is ``running`` until it
 ends as ``done``, ``timed_out`` (a phase ran past its limit) or ``fell`` (the
-trunk tilted past :attr:`FallDetector.max_tilt`).
+trunk tilted past :attr:`FallDetector.max_tilt`). A robot that is already
+fallen when stepped ends ``fell`` at once, holding its measured joint angles
+(the walk is never asked to plan from a fallen state). Targets outside the
+field and its border strip raise :class:`~controllers.errors.TargetOffField`.
 """
 
 from __future__ import annotations
@@ -16,6 +19,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from kickplan.field import DEFAULT_FIELD, Field
+
+from .errors import TargetOffField
 from .kick import KickController
 from .kick_table import KickTable
 from .observation import Observation, Pose2D, wrap_angle
@@ -64,9 +70,12 @@ def _bearing(a: tuple[float, float], b: tuple[float, float]) -> float:
 class _WalkingBehaviour:
     """Shared plumbing: a walk, a target that is re-sent when it moves, fall detection."""
 
-    def __init__(self, walk: WalkController | None, fall: FallDetector | None) -> None:
+    def __init__(
+        self, walk: WalkController | None, fall: FallDetector | None, field: Field | None = None
+    ) -> None:
         self.walk = walk or WalkController()
         self.fall = fall or FallDetector()
+        self.field = field or DEFAULT_FIELD
         self.status = Status.RUNNING
         self._hold: np.ndarray | None = None
         self._sent: Pose2D | None = None
@@ -81,6 +90,20 @@ class _WalkingBehaviour:
         self.status = Status.RUNNING
         self._hold = None
         self._sent = None
+
+    def _check_on_field(self, what: str, x: float, y: float) -> None:
+        """Raise :class:`TargetOffField` unless (x, y) lies within the field and its border."""
+        f = self.field
+        if not f.contains(x, y, margin=f.border_strip):
+            raise TargetOffField(
+                what, x, y, f.half_length + f.border_strip, f.half_width + f.border_strip
+            )
+
+    def _fallen_now(self, observation: Observation) -> np.ndarray | None:
+        """Targets to hold if the robot is fallen before this tick's walk step, else None."""
+        if not self.fall.fallen(observation):
+            return None
+        return self._finish(Status.FELL, observation.joint_positions.copy())
 
     def _send(
         self, target: Pose2D, position_slack: float = 0.05, heading_slack: float = 0.08
@@ -109,13 +132,20 @@ class GoToPose(_WalkingBehaviour):
         walk: WalkController | None = None,
         timeout: float = 40.0,
         fall: FallDetector | None = None,
+        field: Field | None = None,
     ) -> None:
-        super().__init__(walk, fall)
+        super().__init__(walk, fall, field)
         self.timeout = timeout
         self.target = Pose2D(0.0, 0.0, 0.0)
         self._t0 = 0.0
 
     def reset(self, observation: Observation, target: Pose2D) -> None:
+        """Walk to ``target`` (feet centre, field frame).
+
+        Raises:
+            TargetOffField: ``target`` lies outside the field and its border strip.
+        """
+        self._check_on_field("target", target.x, target.y)
         self._reset_walk(observation)
         self.target = target
         self._t0 = observation.time
@@ -124,6 +154,8 @@ class GoToPose(_WalkingBehaviour):
     def step(self, observation: Observation) -> np.ndarray:
         if self.status is not Status.RUNNING and self._hold is not None:
             return self._hold
+        if (held := self._fallen_now(observation)) is not None:
+            return held
         q = self.walk.step(observation)
         if self.fall.fallen(observation):
             return self._finish(Status.FELL, q)
@@ -165,6 +197,8 @@ class GoToBall(_WalkingBehaviour):
     def step(self, observation: Observation, ball_in_field: tuple[float, float]) -> np.ndarray:
         if self.status is not Status.RUNNING and self._hold is not None:
             return self._hold
+        if (held := self._fallen_now(observation)) is not None:
+            return held
         if not self.walk.walking:
             self._send(self.target_for(self.walk.measured_pose(), ball_in_field))
         q = self.walk.step(observation)
@@ -227,6 +261,8 @@ class Goalkeeper(_WalkingBehaviour):
     def step(self, observation: Observation, ball_in_field: tuple[float, float]) -> np.ndarray:
         if self.status is Status.FELL and self._hold is not None:
             return self._hold
+        if (held := self._fallen_now(observation)) is not None:
+            return held
         self._send(self.target_for(ball_in_field), position_slack=0.1, heading_slack=0.15)
         q = self.walk.step(observation)
         if self.fall.fallen(observation):
@@ -255,8 +291,9 @@ class ApproachAndKick(_WalkingBehaviour):
         timeouts: ApproachTimeouts | None = None,
         fall: FallDetector | None = None,
         detour_clearance: float = 0.45,
+        field: Field | None = None,
     ) -> None:
-        super().__init__(walk, fall)
+        super().__init__(walk, fall, field)
         self.kick = kick or KickController()
         self.table = table
         self.timeouts = timeouts or ApproachTimeouts()
@@ -282,7 +319,10 @@ class ApproachAndKick(_WalkingBehaviour):
 
         Raises:
             KickLengthOutOfRange: ``length`` is outside the kick table.
+            TargetOffField: the ball, or the kick pose behind it, lies outside the
+                field and its border strip.
         """
+        self._check_on_field("ball", float(ball_in_field[0]), float(ball_in_field[1]))
         self._reset_walk(observation)
         bias_deg = 0.0
         if length is not None:
@@ -298,6 +338,8 @@ class ApproachAndKick(_WalkingBehaviour):
         # The table's direction error is for a right-foot kick; the left one mirrors it.
         bias = math.radians(bias_deg) * (1.0 if self.side == "right" else -1.0)
         self._aim = wrap_angle(direction_rad - bias)
+        pose_goal = self.kick_pose()
+        self._check_on_field("kick pose", pose_goal.x, pose_goal.y)
         self.phase = "approach"
         self._phase_t0 = observation.time
 
@@ -334,6 +376,8 @@ class ApproachAndKick(_WalkingBehaviour):
             if moved > 0.05:
                 self._ball = (float(ball_in_field[0]), float(ball_in_field[1]))
         elapsed = observation.time - self._phase_t0
+        if self.phase == "approach" and (held := self._fallen_now(observation)) is not None:
+            return held
         if self.phase == "approach":
             pose = self.walk.measured_pose()
             if not self.walk.walking:

@@ -9,7 +9,11 @@ a bare test pitch: the shipped ``scene.xml`` floor and robot plus a ball, with
 * foot–ball contact: a direct spring-damper ``solref = (-1e5, -100)``
   (restitution about 0.6; MuJoCo's default makes a dead, sticky kick).
 
-Regenerate the shipped table with ``python -m controllers.calibration``.
+The shipped kick table is not made here: ``kickplan calibrate kick``
+(:mod:`sim_mujoco.cli_calibrate_kick`) measures it in the full physics world on
+the default field, turf and ball. This bare pitch stays for fast controller
+tests and benchmarks; ``python -m controllers.calibration --out PATH`` writes a
+table measured on it, for comparison.
 """
 
 from __future__ import annotations
@@ -26,7 +30,7 @@ from kickplan_models.kidsize import constants as robot
 from kickplan_models.kidsize import scene_path
 
 from .kick import KickConfig, KickController
-from .kick_table import DEFAULT_KICK_TABLE, FORMAT
+from .kick_table import FORMAT
 from .observation import Observation, Pose2D, wrap_angle
 from .walk import WalkController
 
@@ -262,11 +266,11 @@ def build_table(
 
 
 def main(argv: list[str] | None = None) -> None:
-    parser = argparse.ArgumentParser(description="Measure the kick and write the kick table.")
+    parser = argparse.ArgumentParser(description="Measure the kick on the bare test pitch.")
     parser.add_argument("--strengths", default="0.5,0.6,0.7,0.8,0.9,1.0")
     parser.add_argument("--trials", type=int, default=8)
     parser.add_argument("--seed", type=int, default=0)
-    parser.add_argument("--out", type=Path, default=DEFAULT_KICK_TABLE)
+    parser.add_argument("--out", type=Path, required=True, help="where to write the table")
     args = parser.parse_args(argv)
     strengths = [float(s) for s in args.strengths.split(",")]
     table = build_table(strengths, args.trials, args.seed)

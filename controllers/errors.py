@@ -4,7 +4,13 @@ from __future__ import annotations
 
 from kickplan.errors import KickplanError
 
-__all__ = ["ControllerError", "KickLengthOutOfRange", "KickTableError", "WalkPlanningError"]
+__all__ = [
+    "ControllerError",
+    "KickLengthOutOfRange",
+    "KickTableError",
+    "TargetOffField",
+    "WalkPlanningError",
+]
 
 
 class ControllerError(KickplanError):
@@ -34,4 +40,20 @@ class KickLengthOutOfRange(ControllerError, ValueError):
         super().__init__(
             f"kick length {length:.3f} m is outside the kick table's range "
             f"[{shortest:.3f}, {longest:.3f}] m"
+        )
+
+
+class TargetOffField(ControllerError, ValueError):
+    """A behaviour was sent to a pose outside the field and its border strip.
+
+    Attributes:
+        what: which target (``"target"``, ``"kick pose"``, ``"ball"``).
+        x, y: the offending position [m] in the field frame.
+    """
+
+    def __init__(self, what: str, x: float, y: float, half_length: float, half_width: float):
+        self.what, self.x, self.y = what, x, y
+        super().__init__(
+            f"{what} ({x:.3f}, {y:.3f}) m is off the field: robots may stand within "
+            f"|x| <= {half_length:g} m and |y| <= {half_width:g} m (lines plus border strip)"
         )

@@ -12,7 +12,9 @@ Phases (times in :class:`KickConfig`):
    push at impact; the rest of the body moves to an IK pose that keeps the CoM
    over the support sole with the leg extended. ``strength`` in [0.5, 1]
    scales how fast the kicking leg's targets travel (1: a step, the servo's own
-   speed limit binds) and stretches the phase by 1/strength.
+   speed limit binds), stretches the phase by 1/strength and shortens the hip's
+   follow-through (a slow swing to the full follow-through topples the robot
+   in the recovery).
 4. ``recover``: IK again, from the measured pose: the kicking foot comes back
    beside the support foot and the CoM returns between the feet.
 
@@ -58,7 +60,10 @@ class KickConfig:
         feet_spacing: lateral distance of the kicking foot from the support foot [m].
         windup_back: kicking foot behind the support foot at the end of the windup [m].
         windup_height: kicking foot sole above the floor at the end of the windup [m].
-        strike_hip: how far [rad] the hip pitch target goes forward of the windup angle.
+        strike_hip: how far [rad] the hip pitch target goes forward of the windup
+            angle at strength 1.
+        follow_through_floor: the hip's follow-through at strength s is
+            ``strike_hip × (f + (1 − f)·s)`` with this f.
         strike_knee: knee target at the end of the strike [rad] (near straight).
         strike_ankle: ankle pitch target at the end of the strike [rad].
         knee_delay: the knee holds its windup bend this long [s] into the strike,
@@ -70,27 +75,36 @@ class KickConfig:
 
     control_dt: float = 0.01
     shift_duration: float = 0.8
-    windup_duration: float = 0.4
+    # The backswing, follow-through, CoM height and contact point below came
+    # from a local random search over kicks at strength 1 in physics (rest
+    # distance 2.32 -> 2.70 m, every CoM margin inside the sole kept above 5 mm);
+    # the figures are in controllers/README.md.
+    windup_duration: float = 0.6
     strike_duration: float = 0.25
-    recover_duration: float = 1.0
-    com_height: float = 0.30
-    com_offset_x: float = -0.01
+    recover_duration: float = 1.3
+    com_height: float = 0.32
+    com_offset_x: float = -0.004
     com_offset_y: float = 0.005
     feet_spacing: float = 0.14
-    windup_back: float = 0.08
-    windup_height: float = 0.05
-    strike_hip: float = 0.8
+    windup_back: float = 0.13
+    windup_height: float = 0.08
+    strike_hip: float = 1.244
+    follow_through_floor: float = 0.5
     strike_knee: float = 0.1
-    strike_ankle: float = -0.2
+    strike_ankle: float = -0.194
     knee_delay: float = 0.05
     trunk_pitch: float = 0.05
-    ball_ahead: float = 0.30
+    ball_ahead: float = 0.297
     ankle_feedback: float = 0.0
 
     def __post_init__(self) -> None:
         for name in ("shift_duration", "windup_duration", "strike_duration", "recover_duration"):
             if getattr(self, name) <= 0.0:
                 raise ValueError(f"{name} must be positive, got {getattr(self, name)}")
+        if not 0.0 <= self.follow_through_floor <= 1.0:
+            raise ValueError(
+                f"follow_through_floor must lie in [0, 1], got {self.follow_through_floor}"
+            )
 
     def strike_time(self, strength: float) -> float:
         """Length of the strike phase [s]: weaker kicks swing slower, so they take longer."""
@@ -282,8 +296,10 @@ class KickController:
         ankle = _INDEX[robot.joint(self.side, "ankle_pitch")]
         lo, _ = robot.JOINT_RANGES[robot.JOINT_NAMES[hip]]
         kick_leg = {_INDEX[n]: q[_INDEX[n]] for n in robot.leg_joints(self.side)}
+        f = cfg.follow_through_floor
+        swing = cfg.strike_hip * (f + (1.0 - f) * self.strength)
         kick_leg |= {
-            hip: max(lo, q[hip] - cfg.strike_hip),
+            hip: max(lo, q[hip] - swing),
             knee: cfg.strike_knee,
             ankle: cfg.strike_ankle,
         }

@@ -34,7 +34,7 @@ from .errors import KickLengthOutOfRange, KickTableError
 __all__ = ["KickTable", "KickTableRow", "KickPlan", "DEFAULT_KICK_TABLE", "FORMAT"]
 
 FORMAT = "kickplan-kick-table/1"
-#: The table shipped with the package, measured with ``controllers.calibration``.
+#: The table shipped with the package, written by ``kickplan calibrate kick``.
 DEFAULT_KICK_TABLE = Path(__file__).resolve().parent / "data" / "kick_table.json"
 _ROW_KEYS = ("strength", "distance_mean", "distance_std", "direction_mean_deg", "direction_std_deg")
 

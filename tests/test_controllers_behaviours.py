@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+import re
 
 import mujoco
 import numpy as np
@@ -18,6 +19,7 @@ from controllers import (
     Observation,
     Pose2D,
     Status,
+    TargetOffField,
     WalkController,
 )
 from controllers.calibration import ROBOT_NQ, ROBOT_NV, make_pitch, walk_ready_qpos
@@ -171,6 +173,78 @@ def test_go_to_pose_and_go_to_ball() -> None:
     slow.reset(_obs(0.0), Pose2D(1.0, 1.0, 0.0))
     _run(slow)
     assert slow.status is Status.TIMED_OUT
+
+
+class CountingWalk(FakeWalk):
+    """A FakeWalk that counts how often it is stepped."""
+
+    def __init__(self) -> None:
+        super().__init__()
+        self.steps = 0
+
+    def step(self, observation) -> np.ndarray:
+        self.steps += 1
+        return super().step(observation)
+
+
+@pytest.mark.parametrize("kind", ["approach", "go_to_pose", "go_to_ball", "goalkeeper"])
+def test_a_robot_fallen_when_commanded_reports_fell_at_once(kind: str) -> None:
+    walk = CountingWalk()
+    fallen = _obs(0.0, FALLEN)
+    b: ApproachAndKick | GoToPose | GoToBall | Goalkeeper
+    args: tuple = ()
+    if kind == "approach":
+        b = ApproachAndKick(walk, FakeKick())
+        b.reset(fallen, (1.0, 0.0), 0.0, strength=1.0)
+        args = ((1.0, 0.0),)
+    elif kind == "go_to_pose":
+        b = GoToPose(walk)
+        b.reset(fallen, Pose2D(1.0, 0.0, 0.0))
+    elif kind == "go_to_ball":
+        b = GoToBall(walk)
+        b.reset(fallen)
+        args = ((1.0, 0.0),)
+    else:
+        b = Goalkeeper(walk)
+        b.reset(fallen)
+        args = ((1.0, 0.0),)
+    held = b.step(fallen, *args)
+    assert b.status is Status.FELL
+    assert walk.steps == 0  # the walk is never asked to plan from a fallen state
+    assert np.array_equal(held, fallen.joint_positions)
+    assert np.array_equal(b.step(_obs(0.1, FALLEN), *args), held)
+
+
+def test_a_fallen_robot_with_the_real_walk_is_reported_not_raised() -> None:
+    b = ApproachAndKick(WalkController())
+    b.reset(_obs(0.0, FALLEN), (1.0, 0.0), 0.0, length=2.0)
+    b.step(_obs(0.01, FALLEN), (1.0, 0.0))
+    assert b.status is Status.FELL
+
+
+@pytest.mark.parametrize(
+    ("target", "message"),
+    [
+        (Pose2D(6.0, 0.0, 0.0), "target (6.000, 0.000) m is off the field"),
+        (Pose2D(0.0, -4.2, 0.0), "target (0.000, -4.200) m is off the field"),
+    ],
+)
+def test_a_target_pose_off_the_field_is_a_clear_error(target: Pose2D, message: str) -> None:
+    g = GoToPose(FakeWalk())
+    with pytest.raises(TargetOffField, match=re.escape(message)):
+        g.reset(_obs(0.0), target)
+    assert "|x| <= 5.5 m and |y| <= 4 m" in str(TargetOffField("target", 6.0, 0.0, 5.5, 4.0))
+
+
+def test_a_ball_or_kick_pose_off_the_field_is_a_clear_error() -> None:
+    b = ApproachAndKick(FakeWalk(), FakeKick())
+    with pytest.raises(TargetOffField, match=r"ball \(7\.000, 0\.000\) m is off the field"):
+        b.reset(_obs(0.0), (7.0, 0.0), 0.0, strength=1.0)
+    # A ball on the border line kicked outwards puts the kick pose behind it, inside;
+    # kicked inwards from the edge of the border, the kick pose lies beyond it.
+    b.reset(_obs(0.0), (5.4, 0.0), 0.0, strength=1.0)
+    with pytest.raises(TargetOffField, match=r"kick pose \(5\.700, -0\.070\) m"):
+        b.reset(_obs(0.0), (5.4, 0.0), math.pi, strength=1.0)
 
 
 @pytest.mark.parametrize(

@@ -1,0 +1,287 @@
+"""``kickplan calibrate kick``: measure the kick in physics and write the kick table.
+
+The robot stands at the kick pose of a ball on the default field, turf and ball
+(a MuJoCo world, the ball placed within ±PLACEMENT_NOISE of its spot) and kicks
+TRIALS times at each strength; the ball's rest distance and direction against
+the strength make the kick table (strength for a wanted length, with the
+measured distance and direction spread), written to DIR/kick_table.json.
+Then each wanted --length is kicked TRIALS times through that table (strength
+and aim from the table, as the approach-and-kick behaviour does) and reported.
+Every trial is listed in DIR/kick_trials.csv.
+
+The table shipped with the controllers (controllers/data/kick_table.json) is
+this command's output: ``kickplan calibrate kick --trials 20 --seed 1 --length 2
+--out DIR``, then DIR/kick_table.json copied there.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import shlex
+import sys
+from pathlib import Path
+
+__all__ = ["add_parser", "run", "DEFAULT_STRENGTHS"]
+
+DEFAULT_STRENGTHS = "0.5,0.6,0.7,0.8,0.9,1.0"
+#: Rows of the SPEC section 6 report, in printing order.
+_SPEC_KEYS = ("length", "trials", "distance_mean", "distance_std", "direction_std_deg", "falls")
+
+
+def add_parser(subparsers) -> argparse.ArgumentParser:
+    p = subparsers.add_parser(
+        "kick",
+        help="measure the kick's rest distance and direction against strength; write the table",
+        description=__doc__.split("\n\n", 1)[1].split("\n\nThe table")[0],
+        epilog=(
+            "Exit codes: 0 done; 2 unusable input (one line on stderr), e.g. a --length "
+            "outside the range the table covers. Example: kickplan calibrate kick --length 2 "
+            "--trials 20 --table controllers/data/kick_table.json --json (checks the shipped "
+            "table without re-measuring it)."
+        ),
+    )
+    p.add_argument(
+        "--length",
+        default="2.0",
+        metavar="L[,L...]",
+        help=(
+            "wanted kick lengths [m] to kick through the table and report (default 2.0; "
+            "each must lie inside the range the table covers)"
+        ),
+    )
+    p.add_argument(
+        "--trials",
+        type=int,
+        default=10,
+        metavar="N",
+        help="kicks per strength and per wanted length (default 10)",
+    )
+    p.add_argument(
+        "--seed", type=int, default=1, help="seed of the ball placement errors (default 1)"
+    )
+    p.add_argument(
+        "--strengths",
+        default=DEFAULT_STRENGTHS,
+        metavar="S,S,...",
+        help=f"kick strengths in [0.5, 1] to measure (default {DEFAULT_STRENGTHS})",
+    )
+    p.add_argument(
+        "--placement-noise",
+        type=float,
+        default=0.01,
+        metavar="M",
+        help="ball placement error, uniform within ±M [m] per axis (default 0.01)",
+    )
+    p.add_argument(
+        "--side", choices=("right", "left"), default="right", help="kicking foot (default right)"
+    )
+    p.add_argument(
+        "--deceleration",
+        type=float,
+        default=0.5,
+        metavar="A",
+        help="turf rolling deceleration [m/s²] (default 0.5)",
+    )
+    p.add_argument(
+        "--timestep",
+        type=float,
+        default=None,
+        help="physics step [s] (default: the robot model's, 0.002)",
+    )
+    p.add_argument(
+        "--table",
+        type=Path,
+        default=None,
+        metavar="PATH",
+        help="check the --length kicks with this existing table instead of measuring one",
+    )
+    p.add_argument(
+        "--out",
+        type=Path,
+        default=Path("kick_calibration"),
+        metavar="DIR",
+        help="output folder for kick_table.json and kick_trials.csv (default ./kick_calibration)",
+    )
+    p.add_argument(
+        "--json",
+        action="store_true",
+        help=(
+            "print one JSON object: the SPEC keys (length, trials, distance_mean, distance_std, "
+            "direction_std_deg, falls) of the first --length, 'lengths' for all, 'rows' of "
+            "the table"
+        ),
+    )
+    p.set_defaults(func=run)
+    return p
+
+
+def _numbers(text: str, field: str, lo: float, hi: float) -> list[float]:
+    from kickplan.errors import InvalidInput
+
+    try:
+        values = [float(v) for v in text.split(",") if v.strip()]
+    except ValueError:
+        raise InvalidInput(field, f"expected comma-separated numbers, got {text!r}") from None
+    if not values or any(not (math.isfinite(v) and lo <= v <= hi) for v in values):
+        raise InvalidInput(field, f"every value must lie in [{lo:g}, {hi:g}], got {text!r}")
+    return values
+
+
+def _check_args(args) -> tuple[list[float], list[float] | None]:
+    from kickplan.errors import InvalidInput
+
+    lengths = _numbers(args.length, "length", 0.01, 20.0)
+    if args.trials < 1:
+        raise InvalidInput("trials", f"must be >= 1, got {args.trials}")
+    if not (math.isfinite(args.placement_noise) and 0.0 <= args.placement_noise <= 0.05):
+        raise InvalidInput(
+            "placement-noise", f"must lie in [0, 0.05] m, got {args.placement_noise}"
+        )
+    if not (math.isfinite(args.deceleration) and args.deceleration > 0):
+        raise InvalidInput("deceleration", f"must be > 0 m/s², got {args.deceleration}")
+    strengths = None
+    if args.table is None:
+        strengths = sorted(set(_numbers(args.strengths, "strengths", 0.5, 1.0)))
+        if len(strengths) < 2:
+            raise InvalidInput("strengths", "a kick table needs at least two strengths")
+    return lengths, strengths
+
+
+def _command_line(args) -> str:
+    parts = [
+        "kickplan",
+        "calibrate",
+        "kick",
+        "--trials",
+        str(args.trials),
+        "--seed",
+        str(args.seed),
+    ]
+    if args.strengths != DEFAULT_STRENGTHS:
+        parts += ["--strengths", args.strengths]
+    if args.placement_noise != 0.01:
+        parts += ["--placement-noise", repr(args.placement_noise)]
+    if args.side != "right":
+        parts += ["--side", args.side]
+    if args.deceleration != 0.5:
+        parts += ["--deceleration", repr(args.deceleration)]
+    if args.timestep is not None:
+        parts += ["--timestep", repr(args.timestep)]
+    return shlex.join(parts)
+
+
+def _write(out: Path, name: str, text: str) -> Path:
+    from kickplan.errors import InvalidInput
+
+    try:
+        out.mkdir(parents=True, exist_ok=True)
+        (out / name).write_text(text)
+    except OSError as exc:
+        raise InvalidInput("out", f"cannot write to {out}: {exc.strerror}") from None
+    return out / name
+
+
+def run(args) -> int:
+    import numpy as np
+    from tqdm import tqdm
+
+    from controllers import KickTable
+    from sim_mujoco.kick_calibration import (
+        TRIAL_CSV_HEADER,
+        CalibrationConditions,
+        check_length,
+        measure_rows,
+        table_document,
+        trial_rows,
+    )
+
+    lengths, strengths = _check_args(args)
+    conditions = CalibrationConditions(
+        side=args.side,
+        placement_noise=args.placement_noise,
+        timestep=args.timestep,
+        deceleration=args.deceleration,
+    )
+    conditions.scene_config()  # validates the timestep before any physics
+    table = None
+    if args.table is not None:
+        table = KickTable.load(args.table)
+        for length in lengths:
+            table.plan(length)  # a length outside the table: one-line error before any physics
+    rng = np.random.default_rng(args.seed)
+    total = args.trials * (len(lengths) + (len(strengths) if strengths else 0))
+    bar = tqdm(
+        total=total,
+        desc="kicks",
+        unit="kick",
+        file=sys.stderr,
+        disable=not (sys.stderr.isatty() and not args.json),
+    )
+    csv = [TRIAL_CSV_HEADER]
+    doc = None
+    try:
+        if table is None:
+            assert strengths is not None
+            rows, log = measure_rows(strengths, args.trials, rng, conditions, bar.update)
+            doc = table_document(rows, conditions, args.seed, _command_line(args))
+            table = KickTable.from_dict(doc, source="measured table")
+            for s in strengths:
+                csv += [",".join(map(str, r)) for r in trial_rows("strength", s, _of(log, s))]
+            table_path = _write(args.out, "kick_table.json", json.dumps(doc, indent=2) + "\n")
+        else:
+            table_path = args.table
+        for length in lengths:
+            table.plan(length)  # every wanted length inside the table before kicking any
+        reports = []
+        for length in lengths:
+            report, results = check_length(table, length, args.trials, rng, conditions, bar.update)
+            reports.append(report)
+            csv += [",".join(map(str, r)) for r in trial_rows("length", length, results)]
+    finally:
+        bar.close()
+        if len(csv) > 1:
+            _write(args.out, "kick_trials.csv", "\n".join(csv) + "\n")
+    result = {
+        **{k: reports[0][k] for k in _SPEC_KEYS},
+        "lengths": reports,
+        "table": str(table_path),
+        "range_m": [table.shortest, table.longest],
+        "rows": table.to_dict()["rows"] if doc is None else doc["rows"],
+        "seed": args.seed,
+        "trials_csv": str(args.out / "kick_trials.csv"),
+    }
+    if args.json:
+        print(json.dumps(result))
+    else:
+        _print_summary(result, doc is not None)
+    return 0
+
+
+def _of(log, strength: float):
+    return [r for s, r in log if s == strength]
+
+
+def _print_summary(result: dict, measured: bool) -> None:
+    if measured:
+        print("strength  distance [m] (mean ± std)  direction [deg] (mean ± std)  falls/trials")
+        for r in result["rows"]:
+            print(
+                f"{r['strength']:8.2f}  {r['distance_mean']:6.3f} ± {r['distance_std']:5.3f}"
+                f"{'':14}{r['direction_mean_deg']:+6.2f} ± {r['direction_std_deg']:4.2f}"
+                f"{'':17}{r['falls']}/{r['trials']}"
+            )
+    lo, hi = result["range_m"]
+    print(f"table {result['table']}: covers {lo:.2f}-{hi:.2f} m")
+    for r in result["lengths"]:
+        verdict = "within" if r["within_15_percent"] else "OUTSIDE"
+        print(
+            f"wanted {r['length']:g} m (strength {r['strength']:.3f}): rest "
+            f"{r['distance_mean']:.3f}"
+            f" ± {r['distance_std']:.3f} m ({100 * r['distance_error_rel']:+.1f} %, {verdict} "
+            f"±15 %), direction error {r['direction_mean_deg']:+.2f} ± "
+            f"{r['direction_std_deg']:.2f} deg, falls {r['falls']}/{r['trials']}, "
+            f"misses {r['misses']}"
+        )
+    print(f"trials in {result['trials_csv']}")
