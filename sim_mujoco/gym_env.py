@@ -23,6 +23,10 @@ Differences from the 2D env, all from physics:
 * ``info["intersected"]`` is None (the physics game has no zone draws);
 * ``render_mode="rgb_array"`` renders the scene's broadcast camera.
 
+Reproducibility: ``reset(seed=s)`` stages the same layout; two runs of the same
+actions give the same events and times, and positions that agree to about
+1e-9 m (floating-point differences in the controllers' solvers).
+
 A reset compiles a new MuJoCo world (about a second); a step runs several
 seconds of simulated time with the placo controllers (seconds of wall time).
 """
@@ -43,7 +47,12 @@ from kickplan.envs.observation import ObservationLayout
 from kickplan.envs.options import RewardConfig, check_kick_lengths, override, with_ball_model
 from kickplan.game.config import GameConfig
 from kickplan.game.layouts import LAYOUT_KINDS, Layout, make_layout
+from sim_mujoco.render import select_gl_backend
 from sim_mujoco.validate.config import ValidateConfig
+
+# MuJoCo reads MUJOCO_GL once, at its first import (the first reset here): choose a
+# headless backend now, as the CLI does, so that rgb_array works in any env made later.
+select_gl_backend()
 
 __all__ = ["KickPlanMujocoEnv"]
 
@@ -114,10 +123,6 @@ class KickPlanMujocoEnv(gym.Env):
         self.action_space = self.actions.space()
         self.observation_space = self.layout.space(self.config.field, v.time_cap, MAX_KICKS)
         self.render_mode = render_mode
-        if render_mode == "rgb_array":
-            from sim_mujoco.render import select_gl_backend
-
-            select_gl_backend()  # before the first import of mujoco, which reads MUJOCO_GL
         self.render_size = (int(render_size[0]), int(render_size[1]))
         self._renderer: Any = None
         self._game: Any = None

@@ -41,7 +41,7 @@ class KickPlan2DEnv(gym.Env):
     turns it back into the :class:`~kickplan.game.GameState` policies read.
 
     **Reward** (:class:`~kickplan.envs.options.RewardConfig`): +1 for the kick
-    that scores, -1 for one that is intercepted, 0 for out, minus
+    that scores, -1 for one that is intercepted or goes out, minus
     ``time_cost_per_s`` (0.005) times the game seconds each kick took.
 
     **Episode end**: ``terminated`` on goal, interception or out; ``truncated``

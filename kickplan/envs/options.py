@@ -24,7 +24,7 @@ class RewardConfig:
 
     ``reward = <outcome reward> - time_cost_per_s * (game seconds the kick took)
     - kick_cost``, where the outcome reward is ``goal`` (+1), ``interception`` (-1),
-    ``out`` (0) or ``timeout`` (0) for the kick that ends the game, and 0 for a
+    ``out`` (-1) or ``timeout`` (0) for the kick that ends the game, and 0 for a
     kick after which we keep the ball. The seconds a kick takes run from the kick
     to the moment the next kicker is at the ball (or the game ends): roll plus walk.
 
@@ -37,7 +37,9 @@ class RewardConfig:
 
     goal: float = 1.0
     interception: float = -1.0
-    out: float = 0.0
+    # Out loses the ball as surely as an interception; at 0, kicking it out would be
+    # the cheap way for a learner to avoid every interception.
+    out: float = -1.0
     timeout: float = 0.0
     time_cost_per_s: float = 0.005
     kick_cost: float = 0.0
