@@ -13,7 +13,7 @@ from numba import njit
 
 from kickplan.ballmodel import distance_at
 
-__all__ = ["walk", "roll_possession", "zone_entries"]
+__all__ = ["walk", "walk_rows", "arrival_times", "roll_possession", "zone_entries"]
 
 
 @njit(cache=True)
@@ -34,6 +34,38 @@ def walk(pos, target_x, target_y, speed, stop_at, duration):
         m = step if step < left else left
         pos[i, 0] += dx / d * m
         pos[i, 1] += dy / d * m
+
+
+@njit(cache=True)
+def walk_rows(pos, rows, target_x, target_y, speed, stop_at, duration):
+    """:func:`walk` for the rows ``rows`` of ``pos`` only (in place, no copy)."""
+    step = speed * duration
+    for k in range(rows.shape[0]):
+        i = rows[k]
+        dx = target_x - pos[i, 0]
+        dy = target_y - pos[i, 1]
+        d = math.sqrt(dx * dx + dy * dy)
+        left = d - stop_at
+        if left <= 0.0:
+            continue
+        m = step if step < left else left
+        pos[i, 0] += dx / d * m
+        pos[i, 1] += dy / d * m
+
+
+@njit(cache=True)
+def arrival_times(pos, x, y, reach, at_reach, speed):
+    """Time [s] each robot of ``pos`` (n×2) needs to come within ``reach`` [m] of (x, y).
+
+    Robots closer than ``at_reach`` [m] (reach plus a rounding margin) are there
+    (time 0). ``math.hypot`` under numba is C's ``hypot``, as ``np.hypot``: the
+    same bits as the numpy expression it replaces.
+    """
+    out = np.empty(pos.shape[0])
+    for i in range(pos.shape[0]):
+        d = math.hypot(pos[i, 0] - x, pos[i, 1] - y)
+        out[i] = 0.0 if d <= at_reach else (d - reach) / speed
+    return out
 
 
 @njit(cache=True)

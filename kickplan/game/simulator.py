@@ -46,7 +46,7 @@ import numpy as np
 
 from kickplan.ballmodel import launch_speed, travel_time
 from kickplan.game.config import GameConfig, GameError
-from kickplan.game.kernels import roll_possession, walk, zone_entries
+from kickplan.game.kernels import arrival_times, roll_possession, walk, walk_rows, zone_entries
 from kickplan.game.layouts import Layout
 
 __all__ = ["Game", "GameState", "KickOutcome", "GameResult", "OUTCOMES", "play"]
@@ -252,11 +252,9 @@ class Game:
         """Times [s] our robots and the opponents need to come within reach of (x, y)."""
         c = self.config
         v = c.robot_speed
-        d_mates = np.hypot(self.teammates[:, 0] - x, self.teammates[:, 1] - y)
         # Robots that walked up to the ball stand at reach up to rounding: count them there.
-        t_mates = np.where(d_mates <= c.reach + _REACH_EPS, 0.0, d_mates - c.reach) / v
-        d_opp = np.hypot(self.opponents[:, 0] - x, self.opponents[:, 1] - y)
-        t_opp = np.where(d_opp <= c.reach + _REACH_EPS, 0.0, d_opp - c.reach) / v
+        t_mates = arrival_times(self.teammates, x, y, c.reach, c.reach + _REACH_EPS, v)
+        t_opp = arrival_times(self.opponents, x, y, c.reach, c.reach + _REACH_EPS, v)
         gk = self.goalkeeper
         if gk is not None:
             # The keeper stays on its line: it reaches the ball only if the ball is
@@ -292,9 +290,7 @@ class Game:
         if gk is None:
             walk(self.opponents, x, y, v, c.reach, duration)
             return
-        field_opp = self.opponents[self._field_opp]
-        walk(field_opp, x, y, v, c.reach, duration)
-        self.opponents[self._field_opp] = field_opp
+        walk_rows(self.opponents, self._field_opp, x, y, v, c.reach, duration)
         gy = float(self.opponents[gk, 1])
         target = min(max(y, -c.field.goal_half_width), c.field.goal_half_width)
         step = v * duration
