@@ -56,6 +56,11 @@ class WalkConfig:
         position_tolerance, heading_tolerance: how close [m], [rad] the measured
             feet centre must be to the target to count as arrived; farther, a
             finished walk is followed by a corrective one.
+        horizon_supports: plan at most this many supports (steps) ahead, ending
+            in a double support; a truncated plan is replanned at every step,
+            so the walk goes on to the goal. placo's CoM planning costs about
+            3 ms per support, so a whole 1 m walk replanned each step cost tens
+            of ms per replan; None plans the whole walk.
         replan_threshold: move of the goal in placo's world [m] (and /0.1 m in
             rad) above which a walk in progress is replanned.
         gravity_compensation: aim the servos ahead by the static sag torque/kp.
@@ -84,6 +89,7 @@ class WalkConfig:
     zmp_margin: float = 0.02
     position_tolerance: float = 0.02
     heading_tolerance: float = 0.04
+    horizon_supports: int | None = 12
     replan_threshold: float = 0.015
     gravity_compensation: bool = True
     velocity_compensation: bool = True
@@ -102,6 +108,8 @@ class WalkConfig:
             raise ValueError(f"control_dt must lie in [0.002, 0.05] s, got {self.control_dt}")
         if self.single_support_duration <= 4 * self.control_dt:
             raise ValueError("single_support_duration must span more than 4 control ticks")
+        if self.horizon_supports is not None and self.horizon_supports < 3:
+            raise ValueError(f"horizon_supports must be >= 3 or None, got {self.horizon_supports}")
 
     def humanoid_parameters(self) -> placo.HumanoidParameters:
         p = placo.HumanoidParameters()
@@ -182,6 +190,7 @@ class WalkController:
         self._t0 = 0.0
         self._t = 0.0
         self._last_replan = 0.0
+        self._truncated = False
         self._ramp_from: np.ndarray | None = None
         self._q_prev: np.ndarray | None = None
         self.plans = 0
@@ -328,7 +337,9 @@ class WalkController:
         footsteps = self.planner.plan(
             flying, self.robot.get_T_world_left(), self.robot.get_T_world_right()
         )
-        supports = placo.FootstepsPlanner.make_supports(footsteps, t, True, False, True)
+        supports = self._within_horizon(
+            placo.FootstepsPlanner.make_supports(footsteps, t, True, False, True)
+        )
         try:
             traj = self.wpg.plan(supports, self.robot.com_world(), t)
         except RuntimeError as exc:
@@ -339,6 +350,14 @@ class WalkController:
         self.plans += 1
         return traj
 
+    def _within_horizon(self, supports):
+        """``supports`` cut to ``horizon_supports`` (plus a final double support)."""
+        k = self.config.horizon_supports
+        self._truncated = k is not None and len(supports) > k + 1
+        if self._truncated:
+            return placo.FootstepsPlanner.truncate_supports(supports, k, True)
+        return supports
+
     def _maybe_replan(self, t: float) -> placo.WPGTrajectory:
         traj = self._trajectory
         assert traj is not None and self._goal_in_world is not None
@@ -348,10 +367,12 @@ class WalkController:
         old_goal = self._goal_in_world
         goal = self._field_from_world.inverse().compose(self._target)  # type: ignore[arg-type]
         moved = old_goal.distance(goal) + 0.1 * old_goal.heading_error(goal)
-        if moved < self.config.replan_threshold:
+        if moved < self.config.replan_threshold and not self._truncated:
             return traj
         self._configure_goal()
-        supports = self.wpg.replan_supports(self.planner, traj, t, self._last_replan)
+        supports = self._within_horizon(
+            self.wpg.replan_supports(self.planner, traj, t, self._last_replan)
+        )
         traj = self.wpg.replan(supports, traj, t)
         self._trajectory = traj
         self._goal_in_world = goal

@@ -91,6 +91,8 @@ class KickTrialResult:
         foot_speed: kicking sole's horizontal speed just before the first contact [m/s].
         hip_speed, knee_speed: |joint speed| of the kicking hip pitch and knee
             just before the first contact [rad/s].
+        hip_peak_speed, knee_peak_speed: their largest |speed| in the strike
+            before the first contact [rad/s].
         com_margin: for each kick phase, the smallest margin [m] of the centre of
             mass's ground projection inside the support sole while the kicking
             foot is off the turf (single support; negative: outside), and
@@ -107,6 +109,8 @@ class KickTrialResult:
     foot_speed: float
     hip_speed: float
     knee_speed: float
+    hip_peak_speed: float = 0.0
+    knee_peak_speed: float = 0.0
     com_margin: dict[str, float] = field(default_factory=dict)
     contact_time: float | None = None
 
@@ -231,6 +235,7 @@ def run_kick_trial(setup: KickTrialSetup) -> KickTrialResult:
     before = (0.0, 0.0, 0.0)
     contact: float | None = None
     ball_speed = 0.0
+    peaks = [0.0, 0.0]
     while not kick.done:
         world.set_targets(KICKER, kick.step(observe()))
         phase = kick.phase
@@ -238,6 +243,8 @@ def run_kick_trial(setup: KickTrialSetup) -> KickTrialResult:
             if contact is None:
                 # Just before the step: the figures at the moment of impact.
                 before = (probe.foot_speed(), *probe.leg_speeds())
+                if phase == "strike":
+                    peaks = [max(peaks[0], before[1]), max(peaks[1], before[2])]
             world.step(1)
             if contact is None and world.touches:
                 contact = world.touches[0].first_time
@@ -274,6 +281,8 @@ def run_kick_trial(setup: KickTrialSetup) -> KickTrialResult:
         foot_speed=before[0],
         hip_speed=before[1],
         knee_speed=before[2],
+        hip_peak_speed=peaks[0],
+        knee_peak_speed=peaks[1],
         com_margin={k: round(v, 4) for k, v in margins.items()},
         contact_time=None if contact is None else contact - t_kick,
     )

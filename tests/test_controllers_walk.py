@@ -71,3 +71,19 @@ def test_walk_reaches_far_targets_without_falling(target: Pose2D) -> None:
 def test_walk_config_rejects_a_bad_control_period() -> None:
     with pytest.raises(ValueError, match="control_dt"):
         WalkConfig(control_dt=0.5)
+
+
+@pytest.mark.parametrize(("horizon", "longer_than"), [(12, False), (None, True)])
+def test_long_walks_are_planned_a_few_steps_ahead(horizon, longer_than) -> None:
+    """A 3 m walk (about 45 steps) is planned 12 supports ahead unless the horizon is off."""
+    config = WalkConfig(horizon_supports=horizon)
+    walk, _, _ = _walk(Pose2D(3.0, 0.0, 0.0), duration=0.8, config=config)
+    traj = walk._trajectory
+    assert traj is not None
+    planned_s = traj.t_end - walk._t  # [s] of walking still planned
+    assert (planned_s > 6.0) is longer_than
+
+
+def test_walk_config_rejects_a_tiny_horizon() -> None:
+    with pytest.raises(ValueError, match="horizon_supports must be >= 3"):
+        WalkConfig(horizon_supports=2)

@@ -1,0 +1,243 @@
+"""Issue 5's figures, measured in MuJoCo on the default field, turf (0.5 m/s²) and ball.
+
+Run: ``python benchmarks/measure_controllers.py [--only walk,approach,kick,limits]
+[--trials 20] [--seed 0] [--json]``. Everything runs in :class:`sim_mujoco.World`
+with position servos (MX-106 legs); nothing is moved by hand after staging.
+
+* ``walk``: from standing, walk 2 m forward (feet-centre target), then turn 90°
+  on the spot; time to arrive, average speed of the 2 m, largest trunk tilt.
+* ``approach``: ``ApproachAndKick`` from 1 m away, at 8 headings and 2 bearings
+  (behind the ball, and in front of it, which needs the detour); error of the
+  feet centre from the kick pose when the approach hands over to the kick.
+* ``kick``: ``--trials`` kicks of 2 m and 4 m through the shipped kick table
+  (a length the table does not cover is reported as such), and of the
+  strongest kick (strength 1); CoM margin inside the support sole per phase.
+* ``limits``: what limits the kick: hip and knee speeds and foot speed at the
+  first contact against the MX-106's no-load speed, ball speed off the foot,
+  the launch speed a ball needs to rest 4 m away on this turf (ball alone, no
+  spin), and the strongest kick at dt 0.5 ms against the default 2 ms.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import sys
+
+import numpy as np
+
+from controllers import (
+    ApproachAndKick,
+    KickLengthOutOfRange,
+    KickTable,
+    Pose2D,
+    Status,
+    WalkController,
+)
+from kickplan.scenario import Scenario
+from sim_mujoco.kick_calibration import CalibrationConditions, check_length, summarise
+from sim_mujoco.kick_trials import KickTrialSetup, run_kick_trial
+from sim_mujoco.runner import controller_observation
+from sim_mujoco.world import World
+
+ROBOT = "ours_0"
+SECTIONS = ("walk", "approach", "kick", "limits")
+
+
+def _world(robot: Pose2D, ball: tuple[float, float]) -> World:
+    scenario = Scenario(
+        ball=ball, teammates=((robot.x, robot.y),), opponents=(), teammate_headings=(robot.yaw,)
+    )
+    return World.from_scenario(scenario)
+
+
+def _tick(world: World, controller, *extra) -> None:
+    obs = controller_observation(world, ROBOT)
+    world.set_targets(ROBOT, controller.step(obs, *extra))
+    world.step(round(0.01 / world.timestep))
+
+
+def measure_walk() -> dict:
+    """2 m forward then a 90° turn; ball far off the path."""
+    world = _world(Pose2D(-2.0, 0.0, 0.0), (3.0, 2.5))
+    walk = WalkController()
+    walk.reset(controller_observation(world, ROBOT))
+    legs = [("forward_2m", Pose2D(0.0, 0.0, 0.0)), ("turn_90deg", Pose2D(0.0, 0.0, math.pi / 2))]
+    out: dict = {}
+    max_tilt = 0.0
+    for name, target in legs:
+        walk.set_target(target)
+        start = walk.measured_pose()
+        t0 = world.time
+        while not walk.arrived() and world.time - t0 < 40.0:
+            _tick(world, walk)
+            max_tilt = max(max_tilt, world.robot_state(ROBOT).tilt)
+        pose = walk.measured_pose()
+        out[name] = {
+            "time_s": round(world.time - t0, 2),
+            "arrived": walk.arrived(),
+            "distance_m": round(start.distance(pose), 3),
+            "position_error_m": round(pose.distance(target), 4),
+            "heading_error_deg": round(math.degrees(pose.heading_error(target)), 2),
+        }
+    fwd = out["forward_2m"]
+    out["speed_mps"] = round(fwd["distance_m"] / fwd["time_s"], 3)
+    out["max_tilt_deg"] = round(math.degrees(max_tilt), 1)
+    out["fell"] = world.is_fallen(ROBOT) or max_tilt > 0.8
+    return out
+
+
+def measure_approach() -> dict:
+    """Approach the kick pose of a +x kick from 1 m at 8 headings × 2 bearings."""
+    ball = (-1.0, 0.0)
+    runs = []
+    for bearing_deg in (180.0, 45.0):  # behind the ball; in front and to the side
+        for k in range(8):
+            heading = math.radians(45.0 * k)
+            b = math.radians(bearing_deg)
+            start = Pose2D(ball[0] + math.cos(b), ball[1] + math.sin(b), heading)
+            world = _world(start, ball)
+            behaviour = ApproachAndKick(WalkController())
+            behaviour.reset(
+                controller_observation(world, ROBOT), ball, direction_rad=0.0, strength=1.0
+            )
+            t0 = world.time
+            while behaviour.phase == "approach" and behaviour.status is Status.RUNNING:
+                _tick(world, behaviour, world.ball_state().position[:2])
+            pose, goal = behaviour.walk.measured_pose(), behaviour.kick_pose()
+            runs.append(
+                {
+                    "bearing_deg": bearing_deg,
+                    "heading_deg": 45.0 * k,
+                    "status": behaviour.status.value,
+                    "reached": behaviour.phase == "kick",
+                    "time_s": round(world.time - t0, 2),
+                    "position_error_m": round(pose.distance(goal), 4),
+                    "heading_error_deg": round(math.degrees(pose.heading_error(goal)), 2),
+                    "ball_moved_m": round(math.dist(world.ball_state().position[:2], ball), 4),
+                }
+            )
+    return {
+        "runs": runs,
+        "reached": sum(r["reached"] for r in runs),
+        "worst_position_error_m": max(r["position_error_m"] for r in runs),
+        "worst_heading_error_deg": max(r["heading_error_deg"] for r in runs),
+        "worst_time_s": max(r["time_s"] for r in runs),
+    }
+
+
+def measure_kicks(trials: int, seed: int) -> dict:
+    table = KickTable.load()
+    rng = np.random.default_rng(seed)
+    cond = CalibrationConditions()
+    out: dict = {"table_range_m": [table.shortest, table.longest]}
+    margins: dict[str, float] = {}
+    for length in (2.0, 4.0):
+        try:
+            report, results = check_length(table, length, trials, rng, cond)
+        except KickLengthOutOfRange as exc:
+            out[f"{length:g}m"] = {"error": str(exc)}
+            continue
+        out[f"{length:g}m"] = report
+        for r in results:
+            for phase, m in r.com_margin.items():
+                margins[phase] = min(margins.get(phase, math.inf), m)
+    strongest = [
+        run_kick_trial(KickTrialSetup(strength=1.0, ball_offset=tuple(rng.uniform(-0.01, 0.01, 2))))
+        for _ in range(trials)
+    ]
+    stats = summarise(strongest)
+    d = np.array([r.distance for r in strongest if r.touched])
+    stats["distance_p10"] = round(float(np.percentile(d, 10)), 4) if d.size else 0.0
+    out["strength_1"] = stats
+    for r in strongest:
+        for phase, m in r.com_margin.items():
+            margins[phase] = min(margins.get(phase, math.inf), m)
+    out["com_margin_min_m_by_phase"] = {k: round(v, 4) for k, v in margins.items()}
+    return out
+
+
+def _launch_speed_for(rest: float, deceleration: float = 0.5) -> float:
+    """Launch speed [m/s] (no spin) after which the ball rests ``rest`` [m] away (bisection)."""
+    from sim_mujoco.launch import plan_launches, run_launches
+    from sim_mujoco.turf import TurfConfig
+
+    turf = TurfConfig(deceleration=deceleration)
+    lo, hi = 1.0, 6.0
+    for _ in range(12):
+        mid = 0.5 * (lo + hi)
+        traj = run_launches(plan_launches([mid], [0.0]), turf=turf)[0]
+        lo, hi = (mid, hi) if traj.rest_distance < rest else (lo, mid)
+    return 0.5 * (lo + hi)
+
+
+def measure_limits() -> dict:
+    from kickplan_models.kidsize import constants as robot
+
+    coarse = run_kick_trial(KickTrialSetup(strength=1.0))
+    fine = run_kick_trial(
+        KickTrialSetup(
+            strength=1.0, scene_config=CalibrationConditions(timestep=0.0005).scene_config()
+        )
+    )
+    no_load = robot.MX106.no_load_speed
+    return {
+        "mx106_no_load_speed_radps": round(no_load, 3),
+        "at_first_contact": {
+            "hip_pitch_speed_radps": round(coarse.hip_speed, 3),
+            "knee_speed_radps": round(coarse.knee_speed, 3),
+            "hip_fraction_of_no_load": round(coarse.hip_speed / no_load, 3),
+            "knee_fraction_of_no_load": round(coarse.knee_speed / no_load, 3),
+            "foot_speed_mps": round(coarse.foot_speed, 3),
+        },
+        "peak_in_strike_before_contact": {
+            "hip_pitch_speed_radps": round(coarse.hip_peak_speed, 3),
+            "knee_speed_radps": round(coarse.knee_peak_speed, 3),
+        },
+        "ball_speed_off_foot_mps": round(coarse.ball_speed, 3),
+        "rest_distance_m": round(coarse.distance, 3),
+        # A launch without spin; the kicked ball rolls farther for its speed
+        # (the foot gives it some topspin), so compare the ratio too.
+        "launch_speed_without_spin_mps": {
+            "for_this_rest_distance": round(_launch_speed_for(coarse.distance), 3),
+            "for_4m": round(_launch_speed_for(4.0), 3),
+        },
+        "dt_0.5ms": {
+            "rest_distance_m": round(fine.distance, 3),
+            "ball_speed_off_foot_mps": round(fine.ball_speed, 3),
+            "foot_speed_mps": round(fine.foot_speed, 3),
+        },
+    }
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--only", default=",".join(SECTIONS), help="sections, comma-separated")
+    parser.add_argument("--trials", type=int, default=20, help="kicks per length (default 20)")
+    parser.add_argument("--seed", type=int, default=0)
+    parser.add_argument("--json", action="store_true", help="print one JSON object")
+    args = parser.parse_args()
+    sections = [s for s in args.only.split(",") if s]
+    unknown = set(sections) - set(SECTIONS)
+    if unknown:
+        parser.error(f"unknown sections {sorted(unknown)}; choose from {', '.join(SECTIONS)}")
+    result: dict = {}
+    for s in sections:
+        if s == "walk":
+            result[s] = measure_walk()
+        elif s == "approach":
+            result[s] = measure_approach()
+        elif s == "kick":
+            result[s] = measure_kicks(args.trials, args.seed)
+        else:
+            result[s] = measure_limits()
+        if not args.json:
+            print(f"== {s}", json.dumps(result[s], indent=1), sep="\n", flush=True)
+    if args.json:
+        json.dump(result, sys.stdout)
+        print()
+
+
+if __name__ == "__main__":
+    main()
