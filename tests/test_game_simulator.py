@@ -208,3 +208,22 @@ def test_many_kicks_per_second_smoke():
     for k in range(20):
         r = play(Game(cfg, make_layout("random", k), np.random.default_rng(k)), ForwardPolicy(2.0))
         assert r.outcome in ("goal", "interception", "out", "timeout") and r.kicks >= 1
+
+
+def test_numba_kernels_match_the_numpy_expressions_bit_for_bit():
+    """arrival_times and walk_rows replaced numpy code; evaluate's results must not move."""
+    from kickplan.game.kernels import arrival_times, walk, walk_rows
+
+    rng = np.random.default_rng(0)
+    pos = rng.uniform(-5.0, 5.0, (2000, 2))
+    for x, y in rng.uniform(-5.0, 5.0, (20, 2)):
+        d = np.hypot(pos[:, 0] - x, pos[:, 1] - y)
+        expected = np.where(d <= 0.2 + 1e-9, 0.0, d - 0.2) / 0.25
+        assert np.array_equal(arrival_times(pos, x, y, 0.2, 0.2 + 1e-9, 0.25), expected)
+    rows = np.flatnonzero(rng.random(2000) < 0.5)
+    a, b = pos.copy(), pos.copy()
+    sub = a[rows]
+    walk(sub, 1.0, -2.0, 0.25, 0.2, 3.0)
+    a[rows] = sub
+    walk_rows(b, rows, 1.0, -2.0, 0.25, 0.2, 3.0)
+    assert np.array_equal(a, b) and not np.array_equal(a, pos)
