@@ -1,11 +1,13 @@
 """Controller cost per robot per control tick over a walk-and-kick episode.
 
-Run: ``python benchmarks/bench_controllers.py [--episodes N] [--seed S]``.
+Run: ``taskset -c 0 python benchmarks/bench_controllers.py [--episodes N] [--seed S]``
+(pinned to one core).
 Each episode starts the robot 1 m from the ball at a random bearing and
 heading, approaches the kick pose of a 2 m kick along +x and kicks, in MuJoCo.
 Only the controller's ``step`` is timed (the physics is not); the figures are
-the median, 90th percentile and maximum over all ticks, plus the median per
-phase. Prints one JSON line with ``--json``.
+the median, mean, 90th percentile and maximum of the wall time over all ticks,
+the median, mean and maximum of the thread's CPU time (load from other processes
+excluded), plus the median per phase. Prints one JSON line with ``--json``.
 """
 
 from __future__ import annotations
@@ -23,7 +25,9 @@ from controllers import ApproachAndKick, Observation, Pose2D, Status, WalkContro
 from controllers.calibration import ROBOT_NQ, ROBOT_NV, make_pitch, walk_ready_qpos
 
 
-def episode(rng: np.random.Generator) -> tuple[dict[str, list[float]], Status, float]:
+def episode(
+    rng: np.random.Generator,
+) -> tuple[dict[str, list[float]], list[float], Status, float]:
     ball = (0.0, 0.0)
     bearing = rng.uniform(-math.pi, math.pi)
     start = Pose2D(math.cos(bearing), math.sin(bearing), rng.uniform(-math.pi, math.pi))
@@ -44,14 +48,16 @@ def episode(rng: np.random.Generator) -> tuple[dict[str, list[float]], Status, f
     behaviour.reset(observe(), ball, direction_rad=0.0, length=2.0)
     substeps = round(walk.config.control_dt / model.opt.timestep)
     ticks: dict[str, list[float]] = {"approach": [], "kick": []}
+    cpu: list[float] = []
     while behaviour.status is Status.RUNNING and data.time < 60.0:
         obs = observe()
         phase = behaviour.phase
-        t0 = time.perf_counter()
+        t0, c0 = time.perf_counter(), time.thread_time()
         data.ctrl[:] = behaviour.step(obs, ball)
         ticks.setdefault(phase, []).append(time.perf_counter() - t0)
+        cpu.append(time.thread_time() - c0)
         mujoco.mj_step(model, data, nstep=substeps)
-    return ticks, behaviour.status, data.time
+    return ticks, cpu, behaviour.status, data.time
 
 
 def main() -> None:
@@ -62,10 +68,12 @@ def main() -> None:
     args = parser.parse_args()
     rng = np.random.default_rng(args.seed)
     all_ticks: list[float] = []
+    all_cpu: list[float] = []
     per_phase: dict[str, list[float]] = {}
     outcomes = []
     for _ in range(args.episodes):
-        ticks, status, sim_time = episode(rng)
+        ticks, cpu, status, sim_time = episode(rng)
+        all_cpu.extend(cpu)
         outcomes.append({"status": status.value, "sim_time_s": round(sim_time, 2)})
         for phase, values in ticks.items():
             per_phase.setdefault(phase, []).extend(values)
@@ -77,6 +85,11 @@ def main() -> None:
         "p90_ms": round(float(np.percentile(ms, 90)), 4),
         "max_ms": round(float(ms.max()), 3),
         "mean_ms": round(float(ms.mean()), 4),
+        # CPU time of the controller's thread: what the controller costs, without
+        # the time other processes on a busy machine take from it.
+        "cpu_median_ms": round(float(np.median(all_cpu)) * 1e3, 4),
+        "cpu_mean_ms": round(float(np.mean(all_cpu)) * 1e3, 4),
+        "cpu_max_ms": round(float(np.max(all_cpu)) * 1e3, 3),
         "median_ms_by_phase": {
             p: round(statistics.median(v) * 1e3, 4) for p, v in per_phase.items() if v
         },
@@ -87,7 +100,12 @@ def main() -> None:
         return
     print(f"controller step per robot per tick over {result['ticks']} ticks:")
     print(
-        f"  median {result['median_ms']} ms, p90 {result['p90_ms']} ms, max {result['max_ms']} ms"
+        f"  median {result['median_ms']} ms, mean {result['mean_ms']} ms, "
+        f"p90 {result['p90_ms']} ms, max {result['max_ms']} ms"
+    )
+    print(
+        f"  CPU time: median {result['cpu_median_ms']} ms, mean {result['cpu_mean_ms']} ms, "
+        f"max {result['cpu_max_ms']} ms"
     )
     print(f"  by phase (median): {result['median_ms_by_phase']}")
     print(f"  episodes: {outcomes}")

@@ -23,6 +23,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
+from functools import lru_cache
 from typing import Any
 
 import numpy as np
@@ -125,9 +126,22 @@ def sole_margin(point_xy: np.ndarray, sole_center: np.ndarray, sole_rotation: np
     return float(min(half[0] - abs(local[0]), half[1] - abs(local[1])))
 
 
+@lru_cache(maxsize=4)
+def _controllers(kick_config):
+    """A kick and a walk controller for ``kick_config``, built once per process.
+
+    Both are reset from the measured state at the start of every trial, so they
+    carry nothing over; building them loads four placo models, which takes time
+    and makes placo print a warning about the robot's missing head frames.
+    """
+    from controllers import KickController, WalkController
+
+    return KickController(kick_config), WalkController()
+
+
 def _stage(setup: KickTrialSetup):
     """The world with the robot at the kick pose and the ball displaced; returns (world, kick)."""
-    from controllers import KickController, Pose2D
+    from controllers import Pose2D
     from controllers.kick import KICK_SIDES
     from kickplan.errors import InvalidInput
     from kickplan.scenario import Scenario
@@ -135,7 +149,7 @@ def _stage(setup: KickTrialSetup):
 
     if setup.side not in KICK_SIDES:
         raise InvalidInput("side", f"must be one of {', '.join(KICK_SIDES)}, got {setup.side!r}")
-    kick = KickController(setup.kick_config)
+    kick, _ = _controllers(setup.kick_config)
     sign = 1.0 if setup.side == "right" else -1.0
     aim = setup.direction_rad - sign * math.radians(setup.aim_bias_deg)
     feet = kick.kick_pose(setup.ball_in_field, aim, setup.side)
@@ -208,7 +222,6 @@ class _Probe:
 
 def run_kick_trial(setup: KickTrialSetup) -> KickTrialResult:
     """Stage, hold, kick and roll out; see the module docstring."""
-    from controllers import WalkController
     from controllers.observation import wrap_angle
     from sim_mujoco.runner import controller_observation
 
@@ -224,7 +237,7 @@ def run_kick_trial(setup: KickTrialSetup) -> KickTrialResult:
         max_tilt = max(max_tilt, obs.trunk_tilt)
         return obs
 
-    hold = WalkController()
+    _, hold = _controllers(setup.kick_config)
     hold.reset(observe())
     while world.time < setup.hold_time:
         world.set_targets(KICKER, hold.step(observe()))
