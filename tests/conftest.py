@@ -13,6 +13,11 @@ sys.path.insert(0, str(Path(__file__).parent))  # tests/reference_graph.py
 import reference_graph  # noqa: E402
 
 from kickplan import BallModel  # noqa: E402
+from sim_mujoco.render import select_gl_backend  # noqa: E402
+
+# mujoco reads MUJOCO_GL once, at its first import: choose the headless backend
+# (EGL, else OSMesa) before any test imports it, whatever order tests run in.
+select_gl_backend()
 
 # The reference evaluates the deceleration formula as the planner does (see DECEL_FORM).
 if BallModel("deceleration", deceleration=0.5).travel_time(2.0) != 2.0 * 2.0**0.5:
