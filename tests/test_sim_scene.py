@@ -271,3 +271,20 @@ def test_cli_scene_unreadable_robot_file_exits_2(scenario_file, tmp_path, capsys
     err = capsys.readouterr().err
     assert err.startswith(f"kickplan scene: error: robot_model: cannot load {bad}: ")
     assert err.count("\n") == 1
+
+
+def test_robots_wear_their_team_colours(loaded, scene):
+    from sim_mujoco.robots import TEAM_RGBA
+
+    _, model = loaded
+    for r in scene.robots:
+        rgba = model.material(f"{r.name}/team").rgba
+        assert tuple(rgba) == pytest.approx(TEAM_RGBA[r.team])
+        trunk_geoms = [
+            g
+            for g in range(model.ngeom)
+            if model.geom_bodyid[g] == model.body(f"{r.name}/trunk").id
+            and model.geom_matid[g] == model.material(f"{r.name}/team").id
+        ]
+        assert trunk_geoms, r.name
+    assert TEAM_RGBA["ours"] != TEAM_RGBA["theirs"]

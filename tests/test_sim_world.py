@@ -206,3 +206,28 @@ def test_the_goal_net_stops_a_shot():
     assert f.half_length < x < f.half_length + f.goal_depth
     assert abs(y) < f.goal_half_width
     assert math.hypot(*w.ball_state().velocity[:2]) < 0.5
+
+
+def test_soles_stand_on_the_turf_with_its_foot_friction(world):
+    from kickplan_models.kidsize import constants as kc
+
+    from sim_mujoco import names
+    from sim_mujoco.turf import TurfConfig
+
+    world.run(0.2)
+    m, d = world.model, world.data
+    turf = m.geom(names.TURF_GEOM).id
+    soles = {
+        m.geom(f"{r}/{foot}").id
+        for r in world.robot_names
+        for foot in (kc.LEFT_FOOT_GEOM, kc.RIGHT_FOOT_GEOM)
+    }
+    feet = [
+        i for i in range(d.ncon) if set(d.contact.geom[i]) & soles and turf in d.contact.geom[i]
+    ]
+    assert len(feet) == 4 * len(soles)  # a flat sole rests on its four corners
+    for i in feet:
+        assert d.contact.dim[i] == 3
+        assert d.contact.friction[i][0] == pytest.approx(TurfConfig().foot_friction)
+    ball = [i for i in range(d.ncon) if m.geom(names.BALL_GEOM).id in d.contact.geom[i]]
+    assert [int(d.contact.dim[i]) for i in ball] == [6]  # the ball-turf pair, rolling friction
