@@ -1,6 +1,6 @@
 """Issue 5's figures, measured in MuJoCo on the default field, turf (0.5 m/s²) and ball.
 
-Run: ``python benchmarks/measure_controllers.py [--only walk,approach,kick,limits]
+Run: ``python benchmarks/measure_controllers.py [--only walk,approach,kick,approach_kick,limits]
 [--trials 20] [--seed 0] [--json]``. Everything runs in :class:`sim_mujoco.World`
 with position servos (MX-106 legs); nothing is moved by hand after staging.
 
@@ -12,6 +12,8 @@ with position servos (MX-106 legs); nothing is moved by hand after staging.
 * ``kick``: ``--trials`` kicks of 2 m and 4 m through the shipped kick table
   (a length the table does not cover is reported as such), and of the
   strongest kick (strength 1); CoM margin inside the support sole per phase.
+* ``approach_kick``: 10 whole approach-and-kick runs of 2 m from 1 m away
+  (random bearing behind the ball, random heading): rest distance and direction.
 * ``limits``: what limits the kick: hip and knee speeds and foot speed at the
   first contact against the MX-106's no-load speed, ball speed off the foot,
   the launch speed a ball needs to rest 4 m away on this turf (ball alone, no
@@ -42,7 +44,7 @@ from sim_mujoco.runner import controller_observation
 from sim_mujoco.world import World
 
 ROBOT = "ours_0"
-SECTIONS = ("walk", "approach", "kick", "limits")
+SECTIONS = ("walk", "approach", "kick", "approach_kick", "limits")
 
 
 def _world(robot: Pose2D, ball: tuple[float, float]) -> World:
@@ -158,6 +160,45 @@ def measure_kicks(trials: int, seed: int) -> dict:
     return out
 
 
+def measure_approach_and_kick(runs: int, seed: int) -> dict:
+    """Walk from 1 m (random bearing behind the ball, random heading) and kick 2 m along +x."""
+    rng = np.random.default_rng(seed)
+    out = []
+    for _ in range(runs):
+        b = rng.uniform(math.pi / 2, 3 * math.pi / 2)
+        start = Pose2D(math.cos(b), math.sin(b), rng.uniform(-math.pi, math.pi))
+        world = _world(start, (0.0, 0.0))
+        behaviour = ApproachAndKick(WalkController())
+        behaviour.reset(
+            controller_observation(world, ROBOT), (0.0, 0.0), direction_rad=0.0, length=2.0
+        )
+        while behaviour.status is Status.RUNNING:
+            _tick(world, behaviour, world.ball_state().position[:2])
+        t_done = world.time
+        while world.time < t_done + 10.0 and math.hypot(*world.ball_state().velocity[:2]) > 0.01:
+            world.run(0.1)
+        x, y, _ = world.ball_state().position
+        out.append(
+            {
+                "status": behaviour.status.value,
+                "distance_m": round(math.hypot(x, y), 3),
+                "direction_deg": round(math.degrees(math.atan2(y, x)), 2),
+                "fell": world.is_fallen(ROBOT),
+            }
+        )
+    d = np.array([r["distance_m"] for r in out])
+    a = np.array([r["direction_deg"] for r in out])
+    return {
+        "runs": out,
+        "done": sum(r["status"] == "done" for r in out),
+        "falls": sum(r["fell"] or r["status"] == "fell" for r in out),
+        "distance_mean": round(float(d.mean()), 3),
+        "distance_std": round(float(d.std(ddof=1)), 3) if d.size > 1 else 0.0,
+        "direction_std_deg": round(float(a.std(ddof=1)), 2) if a.size > 1 else 0.0,
+        "direction_mean_deg": round(float(a.mean()), 2),
+    }
+
+
 def _launch_speed_for(rest: float, deceleration: float = 0.5) -> float:
     """Launch speed [m/s] (no spin) after which the ball rests ``rest`` [m] away (bisection)."""
     from sim_mujoco.launch import plan_launches, run_launches
@@ -230,6 +271,8 @@ def main() -> None:
             result[s] = measure_approach()
         elif s == "kick":
             result[s] = measure_kicks(args.trials, args.seed)
+        elif s == "approach_kick":
+            result[s] = measure_approach_and_kick(10, args.seed)
         else:
             result[s] = measure_limits()
         if not args.json:
