@@ -73,9 +73,9 @@ def add_parser(subparsers: Any) -> argparse.ArgumentParser:
         "--strategies",
         "--strategy",
         dest="strategies",
-        default="planning",
         metavar="S",
-        help="comma-separated strategies: planning, reactive, forward, expert (default planning)",
+        help="comma-separated strategies: planning, reactive, forward, expert (default planning; "
+        "the embedded default run: planning,forward)",
     )
     sel.add_argument("--expert-table", metavar="PATH", help="the expert strategy's table")
     pl = p.add_argument_group("planner and models")
@@ -180,11 +180,16 @@ def _build(args: argparse.Namespace):
     from sim_mujoco.validate.games import (
         DEFAULT_GAMES,
         DEFAULT_LAYOUT_KINDS,
+        DEFAULT_STRATEGIES,
         layout_games,
         scenario_games,
     )
 
-    strategies = _csv(args.strategies, "--strategies")
+    quick = not args.scenarios and (args.quick or not (args.layouts or args.games))
+    if args.strategies is not None:
+        strategies = _csv(args.strategies, "--strategies")
+    else:
+        strategies = list(DEFAULT_STRATEGIES) if quick else ["planning"]
     for s in strategies:
         if s not in STRATEGIES:
             raise InvalidInput(
@@ -226,11 +231,13 @@ def _build(args: argparse.Namespace):
             "strategies": strategies,
         }
     else:
-        quick = args.quick or not (args.layouts or args.games)
         if quick:
             layouts = list(DEFAULT_LAYOUT_KINDS)
             games = DEFAULT_GAMES
-            notes.append(f"embedded default run: {games} {'/'.join(layouts)} layouts")
+            notes.append(
+                f"embedded default run: {games} layouts each of {', '.join(layouts)}, "
+                f"strategies {', '.join(strategies)}"
+            )
         else:
             layouts = _csv(args.layouts or "attack", "--layouts")
             games = args.games if args.games is not None else 3
@@ -269,6 +276,12 @@ def run(args: argparse.Namespace) -> int:
         root = Path(args.out or DEFAULT_OUT)
         command = "kickplan validate " + " ".join(shlex.quote(a) for a in sys.argv[2:])
         run_rec = start_run(root, specs, config, selection, command.strip(), notes)
+    if config.video:
+        from sim_mujoco.render import select_gl_backend
+
+        # Before anything imports mujoco (workers inherit the choice); an unknown
+        # MUJOCO_GL is unusable input, said in one line.
+        select_gl_backend()
     print(f"kickplan validate: {len(specs)} games -> {root}/", file=sys.stderr)
     try:
         play_missing(root, run_rec, specs, config, options)

@@ -144,7 +144,10 @@ def setups_table(records: Sequence[dict[str, Any]]) -> list[dict[str, Any]]:
     rows = []
     for (layout, length, strategy), rs in sorted(groups.items()):
         won = [r for r in rs if r.get("outcome") == "goal"]
-        twod = [r.get("twod") or {} for r in rs]
+        # The 2D rates are over the games physics played to an end, so both
+        # columns count the same layouts; twod_success_rate_all counts every game.
+        twod_all = [r.get("twod") or {} for r in rs]
+        twod = [r.get("twod") or {} for r in rs if r.get("outcome") != "error"]
         twod_won = [t for t in twod if t.get("outcome") == "goal"]
         outcomes: dict[str, int] = {}
         for r in rs:
@@ -166,14 +169,21 @@ def setups_table(records: Sequence[dict[str, Any]]) -> list[dict[str, Any]]:
                 "falls": _mean(len(r.get("falls", [])) for r in rs),
                 "outcomes": outcomes,
                 "twod_success_rate": (len(twod_won) / len(twod)) if twod else None,
+                "twod_success_rate_all": (
+                    sum(1 for t in twod_all if t.get("outcome") == "goal") / len(twod_all)
+                )
+                if twod_all
+                else None,
                 "twod_time_s": _mean(t.get("time_s") for t in twod_won),
                 "twod_kicks": _mean(t.get("kicks") for t in twod_won),
                 "twod_possession": _mean(t.get("possession") for t in twod_won),
                 "agree": sum(
                     1
-                    for r, t in zip(rs, twod)
-                    if (r.get("outcome") == "goal") == (t.get("outcome") == "goal")
+                    for r, t in zip(rs, twod_all)
+                    if r.get("outcome") != "error"
+                    and (r.get("outcome") == "goal") == (t.get("outcome") == "goal")
                 ),
+                "played": played,
             }
         )
     return rows

@@ -92,6 +92,7 @@ def _cause_of(exc: BaseException) -> str:
         "KickTableError": "kick_table",
         "KickLengthOutOfRange": "kick_table",
         "ControllerTimeout": "controller_timeout",
+        "TargetOffField": "controller_target",
         "RenderUnavailable": "render",
     }
     if name in table:
@@ -106,6 +107,12 @@ def _cause_of(exc: BaseException) -> str:
 def execute_game(spec: GameSpec, config: ValidateConfig) -> GameOutput:
     """Play ``spec`` with the configured runner, then its 2D twin; never raises for a game."""
     t0 = time.perf_counter()
+    if config.video:
+        # MuJoCo reads MUJOCO_GL once, at its first import: choose a headless
+        # platform before the runner imports it (a worker process starts bare).
+        from sim_mujoco.render import select_gl_backend
+
+        select_gl_backend()
     try:
         name = RUNNER_MODULES.get(config.runner) or config.runner.removeprefix("module:")
         module = importlib.import_module(name)

@@ -26,12 +26,19 @@ __all__ = [
     "scenario_games",
     "DEFAULT_LAYOUT_KINDS",
     "DEFAULT_GAMES",
+    "DEFAULT_STRATEGIES",
 ]
 
 #: The embedded default run (``kickplan validate`` with no selection, or ``--quick``):
-#: attack layouts of the SPEC generator, seed 0.
-DEFAULT_LAYOUT_KINDS: tuple[str, ...] = ("attack",)
+#: the first layouts of the SPEC generators, seed 0, 4 m kicks asked for, two
+#: strategies so the report compares strategies as well as physics and 2D. With
+#: the kick lengths the robot really reaches (under 3 m) attack layouts rarely
+#: score, in physics or in 2D; the random layouts add games that do, so the
+#: quick report shows goals as well as interceptions. 12 games, about a minute
+#: of wall time on 2 idle cores.
+DEFAULT_LAYOUT_KINDS: tuple[str, ...] = ("attack", "random")
 DEFAULT_GAMES = 3
+DEFAULT_STRATEGIES: tuple[str, ...] = ("planning", "forward")
 
 
 def game_seed(run_seed: int, game_id: str) -> int:

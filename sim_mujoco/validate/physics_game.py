@@ -29,11 +29,9 @@ as an ``error`` game.
 from __future__ import annotations
 
 import math
-import tempfile
 import time
 from dataclasses import dataclass, field
-from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
@@ -43,6 +41,9 @@ from kickplan.timing import Trajectory
 from sim_mujoco.validate.config import ValidateConfig
 from sim_mujoco.validate.execute import GameOutput
 from sim_mujoco.validate.games import GameSpec
+
+if TYPE_CHECKING:
+    from sim_mujoco.validate.video import GameVideo
 
 __all__ = ["play", "usable_kick_length", "PHYSICS_REACH", "ControllerTimeout", "WallLimit"]
 
@@ -54,6 +55,9 @@ PHYSICS_REACH = 0.40
 STOP_SPEED = 0.02
 #: ... for this long [s].
 STOP_HOLD = 0.25
+#: A chaser's walk is sent to the ball again once the ball is this far [m] from where
+#: the chaser last aimed.
+CHASE_RETARGET = 0.15
 #: The goalkeeper's line in the 2D rules and in physics: this far in front of its goal line [m].
 GOALKEEPER_DEPTH = 0.2
 
@@ -127,14 +131,17 @@ class _Game:
         self.theirs = [n for n in w.robot_names if n.startswith("theirs")]
         gk = self.scenario.opponent_goalkeeper
         self.goalkeeper = f"theirs_{gk}" if gk is not None else None
+        from sim_mujoco.validate.quiet import native_stderr_silenced
         from sim_mujoco.validate.walking import HorizonWalk
 
-        self.walks = {n: HorizonWalk() for n in w.robot_names}
+        with native_stderr_silenced():  # placo's head-camera warning, once per robot model
+            self.walks = {n: HorizonWalk() for n in w.robot_names}
+            kicks = {n: KickController() for n in self.ours}
         self.dt = self.walks[w.robot_names[0]].config.control_dt
         self.substeps = max(1, round(self.dt / w.timestep))
         self.dt = self.substeps * w.timestep
         self._kickers = {
-            n: ApproachAndKick(walk=self.walks[n], kick=KickController(), table=self.table)
+            n: ApproachAndKick(walk=self.walks[n], kick=kicks[n], table=self.table)
             for n in self.ours
         }
         self._goto = {n: GoToPose(walk=self.walks[n], timeout=1e9) for n in self.ours}
@@ -142,31 +149,28 @@ class _Game:
         self.mode: dict[str, str] = {}
         for n in self.theirs:
             if n == self.goalkeeper:
-                b = Goalkeeper(
+                keeper = Goalkeeper(
                     walk=self.walks[n],
                     goal_x=self.field.half_length,
                     line_offset=GOALKEEPER_DEPTH,
                     max_y=self.field.goal_half_width - 0.3,
                 )
-                b.reset(self.observe(w, n))
-                self.behaviour[n], self.mode[n] = b, "keeper"
+                keeper.reset(self.observe(w, n))
+                self.behaviour[n], self.mode[n] = keeper, "keeper"
             else:
-                b = GoToBall(walk=self.walks[n], timeout=1e9)
-                b.reset(self.observe(w, n))
-                self.behaviour[n], self.mode[n] = b, "chase"
+                chaser = GoToBall(walk=self.walks[n], timeout=1e9)
+                chaser.reset(self.observe(w, n))
+                self.behaviour[n], self.mode[n] = chaser, "chase"
         self._chase_ball: dict[str, tuple[float, float]] = {n: self.ball() for n in self.theirs}
         for n in self.ours:
-            b = self._goto[n]
+            hold = self._goto[n]
             s = w.robot_state(n)
-            b.reset(self.observe(w, n), self._pose(s.position[0], s.position[1], s.heading))
-            self.behaviour[n], self.mode[n] = b, "hold"
+            hold.reset(self.observe(w, n), self._pose(s.position[0], s.position[1], s.heading))
+            self.behaviour[n], self.mode[n] = hold, "hold"
         self.fallen: dict[str, float] = {}
         self.possession_time = 0.0
         self.t_wall0 = time.perf_counter()
-        self.renderer = None
-        self.video = None
-        self._video_path: Path | None = None
-        self._next_frame = 0.0
+        self.video: GameVideo | None = None
 
     # ---------------------------------------------------------------- helpers
     @staticmethod
@@ -191,34 +195,19 @@ class _Game:
 
     # ---------------------------------------------------------------- video
     def start_video(self) -> None:
-        from sim_mujoco.render import Renderer, VideoWriter
+        from sim_mujoco.validate.video import GameVideo
 
-        self.renderer = Renderer(self.world.model, 480, 320)
-        tmp = Path(tempfile.mkdtemp(prefix="kickplan-video-"))
-        self._video_path = tmp / f"{self.spec.game_id}.mp4"
-        try:
-            self.video = VideoWriter(self._video_path, fps=self.config.video_fps)
-        except Exception:  # no ffmpeg: fall back to a GIF
-            self._video_path = tmp / f"{self.spec.game_id}.gif"
-            self.video = VideoWriter(self._video_path, fps=self.config.video_fps)
+        w = self.world
+        self.video = GameVideo(w.model, w.data, self.spec.game_id, self.config.video_fps)
 
     def frame(self) -> None:
-        if self.video is None or self.world.time + 1e-9 < self._next_frame:
-            return
-        assert self.renderer is not None
-        self.video.add(self.renderer.render(self.world.data))
-        self._next_frame += 1.0 / self.config.video_fps
+        if self.video is not None:
+            self.video.maybe_add(self.world.time)
 
     def finish_video(self) -> tuple[bytes | None, str]:
-        if self.video is None or self._video_path is None:
+        if self.video is None:
             return None, "mp4"
-        self.video.close()
-        if self.renderer is not None:
-            self.renderer.close()
-        data = self._video_path.read_bytes()
-        ext = self._video_path.suffix.lstrip(".")
-        self._video_path.unlink(missing_ok=True)
-        return data, ext
+        return self.video.finish()
 
     # ---------------------------------------------------------------- stepping
     def tick(self, after_step=None) -> None:
@@ -233,11 +222,8 @@ class _Game:
             obs = self.observe(w, n)
             mode = self.mode[n]
             if mode in ("chase", "keeper"):
-                if mode == "chase" and b.status.value == "done":
-                    last = self._chase_ball[n]
-                    if math.hypot(ball[0] - last[0], ball[1] - last[1]) > 0.15:
-                        b.reset(obs)  # the ball moved away: chase again
-                        self._chase_ball[n] = ball
+                if mode == "chase":
+                    self._follow_ball(n, b, obs, ball)
                 q = b.step(obs, ball)
             elif mode == "kick":
                 q = b.step(obs, ball if b.phase == "approach" else None)
@@ -263,6 +249,24 @@ class _Game:
         limit = self.config.wall_limit
         if limit is not None and time.perf_counter() - self.t_wall0 > limit:
             raise WallLimit(f"game ran past the wall-clock limit of {limit:g} s")
+
+    def _follow_ball(self, name: str, chaser, obs, ball: tuple[float, float]) -> None:
+        """Keep a chaser going to where the ball is now.
+
+        ``GoToBall`` picks its target only while its walk stands still, so a
+        chaser that set off towards a ball that was kicked meanwhile walks on to
+        the ball's old spot (and into whoever stands there). Its walk replans
+        every step towards its current target, so moving that target is smooth.
+        """
+        last = self._chase_ball[name]
+        if math.hypot(ball[0] - last[0], ball[1] - last[1]) <= CHASE_RETARGET:
+            return
+        self._chase_ball[name] = ball
+        if chaser.status.value == "done":
+            chaser.reset(obs)  # it had arrived: chase again
+        elif chaser.status.value == "running" and self.walks[name].walking:
+            walk = self.walks[name]
+            walk.set_target(chaser.target_for(walk.measured_pose(), ball))
 
     # ---------------------------------------------------------------- decisions
     def decide(self) -> _Decision | None:
@@ -324,8 +328,16 @@ class _Game:
             planned_time=self.config.params.ball_model.travel_time(length, min(travelled, length)),
             planned_approach=d[i] / v,
             plan=None,
-            next_spots=[(end[0], end[1], math.atan2(-end[1], hx - end[0]))],
+            next_spots=[self._spot_in_field(end)],
         )
+
+    def _spot_in_field(self, end: tuple[float, float]) -> tuple[float, float, float]:
+        """Where a team-mate waits for a policy's kick ending at ``end``: the end, pulled
+        inside the field (a shot's end lies past the goal line), facing the goal centre."""
+        f = self.field
+        x = min(max(end[0], -f.half_length), f.half_length - 0.5)
+        y = min(max(end[1], -f.half_width), f.half_width)
+        return (x, y, math.atan2(-y, f.half_length - x))
 
     def assign(self, dec: _Decision) -> None:
         """Behaviours for this kick: the kicker kicks, team-mates go where the next kicks start."""
@@ -336,10 +348,10 @@ class _Game:
                 continue
             obs = self.observe(w, n)
             if n == dec.kicker:
-                b = self._kickers[n]
+                kicker = self._kickers[n]
                 length = min(max(dec.length, self.table.shortest), self.table.longest)
-                b.reset(obs, ball, dec.direction, length=length)
-                self.behaviour[n], self.mode[n] = b, "kick"
+                kicker.reset(obs, ball, dec.direction, length=length)
+                self.behaviour[n], self.mode[n] = kicker, "kick"
         free = [n for n in self.active(self.ours) if n != dec.kicker]
         for x, y, heading in dec.next_spots[: len(free)]:
             # The closest free team-mate waits 0.35 m behind the spot, facing the next kick.
@@ -567,6 +579,7 @@ class _Game:
                 {"robot": n, "time": t}
                 for n, t in sorted(self.fallen.items(), key=lambda kv: kv[1])
             ],
+            "video_error": self.video.error if self.video is not None else None,
             "kick_length_used": self.length,
             "kick_length_note": self.length_note,
             "physics": {

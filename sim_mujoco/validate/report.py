@@ -177,7 +177,7 @@ def write_report(root: Path, results: dict[str, Any]) -> Path:
         lines.append(
             f"| {s['layout']} | {s['kick_length']:g} ({_fmt(s['kick_length_used'], '.2f')}) | "
             f"{s['strategy']} | {s['games']} | {s['errors']} | {_pct(s['success_rate'])} | "
-            f"{_pct(s['twod_success_rate'])} | {s['agree']}/{s['games']} | "
+            f"{_pct(s['twod_success_rate'])} | {s['agree']}/{s.get('played', s['games'])} | "
             f"{_fmt(s['time_s'], '.1f')} | "
             f"{_fmt(s['twod_time_s'], '.1f')} | {_fmt(s['kicks'], '.1f')} | "
             f"{_fmt(s['twod_kicks'], '.1f')} | {_pct(s['possession'])} | "

@@ -60,13 +60,28 @@ def policy_for(strategy: str, kick_length: float, config: ValidateConfig, scenar
     return make_policy(strategy, kick_length, config.params, scenario.field, table)
 
 
+def _reachable_length(spec: GameSpec, config: ValidateConfig) -> float:
+    """The kick length a physics game of ``spec`` plans with (for a game that never started,
+    so its twin still plays what physics would have played, not the requested length)."""
+    if config.runner != "physics":
+        return spec.kick_length
+    try:
+        from controllers import KickTable
+        from sim_mujoco.validate.physics_game import usable_kick_length
+
+        table = KickTable.load(config.kick_table)
+    except Exception:  # an unreadable table: the physics record says why
+        return spec.kick_length
+    return usable_kick_length(spec.kick_length, table.shortest, table.longest)[0]
+
+
 def play_2d(spec: GameSpec, config: ValidateConfig, record: dict[str, Any]) -> dict[str, Any]:
     """Play the 2D twin; returns the simulator's result (``outcome``, ``cause``, ``time_s`` ...)."""
     from kickplan.game.config import GameConfig
     from kickplan.game.simulator import Game, play
 
     scenario = spec.scenario_value()
-    length = float(record.get("kick_length_used") or spec.kick_length)
+    length = float(record.get("kick_length_used") or _reachable_length(spec, config))
     gc = GameConfig(
         params=config.params, field=scenario.field, reach=config.reach, time_cap=config.time_cap
     )
