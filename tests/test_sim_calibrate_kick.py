@@ -45,6 +45,9 @@ def test_json_has_the_spec_keys_for_the_wanted_length(tiny_calibration) -> None:
     assert result["distance_mean"] == pytest.approx(1.5, rel=0.3)
     assert [r["strength"] for r in result["rows"]] == [0.5, 1.0]
     assert result["rows"][0]["distance_mean"] < 1.5 < result["rows"][1]["distance_mean"]
+    # Aimed by the table's mean direction error, the kick goes where it is sent.
+    assert abs(result["lengths"][0]["direction_mean_deg"]) < 10.0
+    assert result["lengths"][0]["misses"] == 0
 
 
 @pytest.mark.physics
@@ -89,6 +92,7 @@ def test_a_length_outside_the_table_is_one_line_and_exit_2(tmp_path, capsys) -> 
         (["--strengths", "0.2,1.0"], "strengths: every value must lie in [0.5, 1]"),
         (["--strengths", "1.0"], "strengths: a kick table needs at least two strengths"),
         (["--placement-noise", "0.5"], "placement-noise: must lie in [0, 0.05] m"),
+        (["--timestep", "0.5"], "timestep: must be in (0, 0.02] s"),
     ],
 )
 def test_bad_options_are_one_line_errors(argv, message, tmp_path, capsys) -> None:
