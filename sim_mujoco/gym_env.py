@@ -43,6 +43,7 @@ import numpy as np
 from kickplan.envs.actions import KickActions
 from kickplan.envs.episodes import EpisodeCursor, check_reset_options
 from kickplan.envs.errors import EnvOptionError, EpisodeOver, UnknownOption
+from kickplan.envs.kick2d import MAX_KICKS
 from kickplan.envs.observation import ObservationLayout
 from kickplan.envs.options import RewardConfig, check_kick_lengths, override, with_ball_model
 from kickplan.game.config import GameConfig
@@ -55,9 +56,6 @@ from sim_mujoco.validate.config import ValidateConfig
 select_gl_backend()
 
 __all__ = ["KickPlanMujocoEnv"]
-
-#: An episode is truncated after this many kicks (as the 2D env).
-MAX_KICKS = 10_000
 
 
 class KickPlanMujocoEnv(gym.Env):
@@ -118,7 +116,7 @@ class KickPlanMujocoEnv(gym.Env):
         self.kick_lengths = check_kick_lengths(kick_lengths)
         self.ball_offset = float(ball_offset)
         self.reward_config: RewardConfig = override(reward, RewardConfig(), "reward")
-        self.layout = ObservationLayout(int(teammate_slots), int(opponent_slots))
+        self.layout = ObservationLayout(teammate_slots, opponent_slots)
         self.actions = KickActions.for_lengths(self.kick_lengths, length_trim, v.params.cell)
         self.action_space = self.actions.space()
         self.observation_space = self.layout.space(self.config.field, v.time_cap, MAX_KICKS)

@@ -57,12 +57,13 @@ class KickPlan2DEnv(gym.Env):
     ``layout_index`` (play that game of the run), ``layout`` (a
     :class:`~kickplan.game.Layout` of your own; draws from the run seed).
 
-    **info** (``reset`` and ``step``): the game's record as ``kickplan evaluate``
-    writes it, ``outcome`` (``running`` until the end), ``cause``, ``success``,
-    ``time_s``, ``kicks``, ``possession``, ``intersected``; plus ``layout``,
-    ``layout_index``, ``seed``; after a step ``event`` (``rest``, ``goal``,
-    ``interception``, ``out``, ``timeout``), ``kick_length`` and ``direction_rad``
-    as executed.
+    **info**: after ``reset``, ``layout``, ``layout_index`` and ``seed`` (the
+    ``kickplan evaluate`` game being played; ``skipped`` if games were skipped);
+    after ``step``, the game's record as ``kickplan evaluate`` writes it,
+    ``outcome`` (``running`` until the end), ``cause``, ``success``, ``time_s``,
+    ``kicks``, ``possession``, ``intersected``, plus ``event`` (``rest``,
+    ``goal``, ``interception``, ``out``, ``timeout``) and ``layout_index``. The
+    executed kicks (noise included) are in ``env.unwrapped.game.log``.
 
     Args:
         layout: layout kind, ``"attack"`` or ``"random"`` (SPEC section 5).
@@ -116,12 +117,6 @@ class KickPlan2DEnv(gym.Env):
             raise EnvOptionError(
                 "render_mode", f"unknown render mode {render_mode!r}; choose None or 'rgb_array'"
             )
-        for name, slots, least in (
-            ("teammate_slots", teammate_slots, 1),
-            ("opponent_slots", opponent_slots, 0),
-        ):
-            if isinstance(slots, bool) or not isinstance(slots, int) or slots < least:
-                raise EnvOptionError(name, f"must be an integer >= {least}, got {slots!r}")
         self.layout_kind = layout
         self.kick_lengths = check_kick_lengths(kick_lengths)
         config = override(game, GameConfig(), "game")
@@ -173,7 +168,7 @@ class KickPlan2DEnv(gym.Env):
             if custom is not None:
                 raise EnvOptionError("layout", f"the game ends before the first kick: {skipped}")
         self._game, self._index, self._over, self._last_kick = game, k, False, None
-        info = self._info()
+        info = self._reset_info()
         if skipped:
             info["skipped"] = skipped
         return self._observation(), info
@@ -195,10 +190,7 @@ class KickPlan2DEnv(gym.Env):
         self._over = terminated or truncated
         r = self.reward_config
         reward = r.outcome_reward(kick.event) - r.time_cost_per_s * (game.time - t0) - r.kick_cost
-        info = self._info()
-        info["event"] = kick.event
-        info["kick_length"] = kick.length
-        info["direction_rad"] = kick.direction_rad
+        info = self._step_info(kick.event)
         return self._observation(), float(reward), terminated, truncated, info
 
     def render(self) -> np.ndarray | None:
@@ -262,13 +254,18 @@ class KickPlan2DEnv(gym.Env):
             g.kicks,
         )
 
-    def _info(self) -> dict[str, Any]:
+    def _reset_info(self) -> dict[str, Any]:
+        g = self._game
+        assert g is not None
+        return {"layout": g.layout.kind, "layout_index": self._index, "seed": self._cursor.seed}
+
+    def _step_info(self, event: str) -> dict[str, Any]:
+        # Few keys on purpose: vector envs turn every key into arrays at every step.
         g = self._game
         assert g is not None
         info = g.metrics
-        info["layout"] = g.layout.kind
+        info["event"] = event
         info["layout_index"] = self._index
-        info["seed"] = self._cursor.seed
         return info
 
 

@@ -32,6 +32,7 @@ from functools import cached_property
 import numpy as np
 from gymnasium import spaces
 
+from kickplan.envs.errors import EnvOptionError
 from kickplan.field import Field
 from kickplan.game.simulator import GameState
 
@@ -49,6 +50,12 @@ class ObservationLayout:
 
     teammate_slots: int = 3
     opponent_slots: int = 4
+
+    def __post_init__(self) -> None:
+        for name, least in (("teammate_slots", 1), ("opponent_slots", 0)):
+            slots = getattr(self, name)
+            if isinstance(slots, bool) or not isinstance(slots, int) or slots < least:
+                raise EnvOptionError(name, f"must be an integer >= {least}, got {slots!r}")
 
     # Offsets, in the order of the table above.
     @property
