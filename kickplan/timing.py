@@ -227,11 +227,13 @@ def models_from_calibration(
     models = d.get("models")
     if isinstance(models, Mapping):
         for name, entry in models.items():
-            if not isinstance(entry, Mapping) or "type" not in entry:
+            if not isinstance(entry, Mapping):
                 continue
-            keys = {"type", "ball_speed", "deceleration", "drag", "note"}
+            # calibrate writes each fit under its model type's name, without a type key.
+            keys = {"ball_speed", "deceleration", "drag", "note"}
+            d = {"type": entry.get("type", name), **{k: v for k, v in entry.items() if k in keys}}
             try:
-                m = ball_model_from_dict({k: v for k, v in entry.items() if k in keys}, source)
+                m = ball_model_from_dict(d, source)
             except BallModelError:
                 continue
             out.append(NamedModel(f"fitted_{name}", m))

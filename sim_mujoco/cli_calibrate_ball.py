@@ -81,8 +81,49 @@ def _speeds(text: str) -> list[float]:
     return values
 
 
+#: A recorded roll counts as having come to rest when its last ``REST_WINDOW`` [s]
+#: cover less than ``REST_TRAVEL`` [m] (used for folders without game records).
+REST_WINDOW = 0.2
+REST_TRAVEL = 0.01
+#: Rolls shorter than this [m] are left out: a foot that grazed the ball, not a kick.
+MIN_ROLL = 0.25
+
+
+def _free_roll_files(folder: Path) -> tuple[set[str] | None, int]:
+    """Trajectory files of kicks that came to rest untouched, from a validate run's game
+    records (``folder/games/*.json``); None when the folder has no records."""
+    games = sorted((folder / "games").glob("*.json"))
+    if not games:
+        return None, 0
+    keep: set[str] = set()
+    skipped = 0
+    for g in games:
+        try:
+            rec = json.loads(g.read_text())
+        except (OSError, json.JSONDecodeError):
+            continue
+        for kick in rec.get("kicks", []):
+            rel = kick.get("trajectory")
+            if not rel:
+                continue
+            if kick.get("ended_by") == "rest":
+                keep.add(Path(rel).name)
+            else:
+                skipped += 1
+    return keep, skipped
+
+
 def read_rolls(folder: Path):
-    """Rolls from ``folder/trajectories/*.csv`` (header ``t,x,y``; t from the kick's contact)."""
+    """Free rolls from ``folder/trajectories/*.csv`` (header ``t,x,y``; t from the launch or
+    the kick's contact).
+
+    A ball model is fitted to rolls that end at rest. In a ``kickplan validate`` run
+    many kicks end otherwise (a robot touches the ball, it enters the goal or leaves
+    the field) and their recording stops there: those are left out, by the game
+    records when the folder has them, else by the ball still moving at the end.
+    Rolls shorter than :data:`MIN_ROLL` are left out too. Returns ``(rolls, skipped,
+    short)``: the rolls, and how many files were left out for each reason.
+    """
     import numpy as np
 
     from kickplan.errors import InvalidInput
@@ -93,6 +134,10 @@ def read_rolls(folder: Path):
         raise InvalidInput(
             "from", f"no trajectories in {folder / 'trajectories'} (*.csv with header t,x,y)"
         )
+    keep, skipped = _free_roll_files(folder)
+    short = 0
+    if keep is not None:
+        files = [f for f in files if f.name in keep]
     rolls = []
     for f in files:
         try:
@@ -109,8 +154,23 @@ def read_rolls(folder: Path):
             raise InvalidInput("from", f"{f}: need at least 10 finite rows of t,x,y")
         t = data[:, 0] - data[0, 0]
         s = np.hypot(data[:, 1] - data[0, 1], data[:, 2] - data[0, 2])
+        if keep is None:
+            tail = s[t >= t[-1] - REST_WINDOW]
+            if t[-1] < REST_WINDOW or tail.max() - tail.min() >= REST_TRAVEL:
+                skipped += 1  # still rolling when the recording stopped
+                continue
+        if s[-1] < MIN_ROLL:
+            short += 1
+            continue
         rolls.append(Roll(t=t, s=s, label=f.stem))
-    return rolls
+    if not rolls:
+        raise InvalidInput(
+            "from",
+            f"none of the {skipped + short} trajectories in {folder / 'trajectories'} is a "
+            f"free roll to rest of at least {MIN_ROLL:g} m (touched, scored, out or a graze): "
+            "nothing to fit",
+        )
+    return rolls, skipped, short
 
 
 def _simulate(args, progress):
@@ -201,7 +261,7 @@ def run(args) -> int:
         return tqdm(it, disable=not tty, file=sys.stderr, **kw)
 
     if args.from_dir is not None:
-        rolls = read_rolls(args.from_dir)
+        rolls, skipped, short = read_rolls(args.from_dir)
         trajs = []
         # The recorded kicks nearest to 2 m and 4 m (within 15 %), if any.
         kicks = {}
@@ -209,7 +269,12 @@ def run(args) -> int:
             near = min(rolls, key=lambda r: abs(r.rest - L))
             if abs(near.rest - L) <= 0.15 * L:
                 kicks[L] = near
-        meta = {"source": str(args.from_dir / "trajectories"), "count": len(rolls)}
+        meta = {
+            "source": str(args.from_dir / "trajectories"),
+            "count": len(rolls),
+            "skipped_not_at_rest": skipped,
+            "skipped_shorter_than_m": {"length": MIN_ROLL, "count": short},
+        }
     else:
         rolls, kicks, trajs, meta = _simulate(args, progress)
     try:

@@ -124,6 +124,13 @@ def add_parser(subparsers: Any) -> argparse.ArgumentParser:
     ph.add_argument(
         "--wall-limit", type=float, help="wall-clock limit per game [s] (error wall_limit)"
     )
+    ph.add_argument(
+        "--approach-timeout",
+        type=float,
+        default=40.0,
+        help="simulated time the kicker may take to reach its kick pose [s] (default 40; "
+        "past it: error controller_timeout)",
+    )
     ex = p.add_argument_group("execution and output")
     ex.add_argument("--out", metavar="DIR", help=f"run folder (default ./{DEFAULT_OUT}/)")
     ex.add_argument(
@@ -220,6 +227,7 @@ def _build(args: argparse.Namespace):
         kick_table=args.kick_table,
         compare_models=_compare_models(args.compare_model),
         wall_limit=args.wall_limit,
+        approach_timeout=args.approach_timeout,
     )
     notes = []
     selection: dict[str, Any]
@@ -273,15 +281,11 @@ def run(args: argparse.Namespace) -> int:
         run_rec, specs, config = resume_run(root)
     else:
         specs, config, selection, notes = _build(args)
+        _choose_gl(config)
         root = Path(args.out or DEFAULT_OUT)
         command = "kickplan validate " + " ".join(shlex.quote(a) for a in sys.argv[2:])
         run_rec = start_run(root, specs, config, selection, command.strip(), notes)
-    if config.video:
-        from sim_mujoco.render import select_gl_backend
-
-        # Before anything imports mujoco (workers inherit the choice); an unknown
-        # MUJOCO_GL is unusable input, said in one line.
-        select_gl_backend()
+    _choose_gl(config)
     print(f"kickplan validate: {len(specs)} games -> {root}/", file=sys.stderr)
     try:
         play_missing(root, run_rec, specs, config, options)
@@ -305,6 +309,15 @@ def run(args: argparse.Namespace) -> int:
             )
         print(f"report: {root / 'report.md'}")
     return 0
+
+
+def _choose_gl(config) -> None:
+    """With --video, pick the headless OpenGL platform before anything imports mujoco
+    (worker processes inherit it); an unknown MUJOCO_GL is unusable input (one line, exit 2)."""
+    if config.video:
+        from sim_mujoco.render import select_gl_backend
+
+        select_gl_backend()
 
 
 def _rate(v: float | None) -> str:

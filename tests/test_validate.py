@@ -216,13 +216,14 @@ def test_bad_input_is_one_line_and_exit_2(tmp_path, capsys):
     assert main(["validate", "--resume", str(tmp_path / "nothing")]) == 2
 
 
-def test_execute_game_records_staging_errors():
-    config = ValidateConfig(runner="synthetic")
+def test_execute_game_records_a_game_that_cannot_start():
     spec = layout_games(["attack"], 1, [4.0], ["expert"], 0, 0.3)[0]
     out = execute_game(
         spec, ValidateConfig(runner="synthetic", expert_table="/nonexistent/table.json")
     )
-    assert out.record["outcome"] == "error" and out.record["cause"]
-    assert execute_game(spec, config).record["outcome"] != "error" or True
+    assert out.record["outcome"] == "error" and out.record["cause"] == "exception"
+    assert "table.json" in out.record["error"]
     assert math.isfinite(out.record["wall_s"])
+    # The same game with the packaged table plays.
+    assert execute_game(spec, ValidateConfig(runner="synthetic")).record["outcome"] != "error"
     assert os.environ.get("KICKPLAN_TEST_CRASH") != "1"

@@ -46,6 +46,9 @@ class ValidateConfig:
         physics_dt: physics timestep [s] (None: the scene's default).
         wall_limit: wall-clock limit of one game [s] (the game is recorded as
             ``error`` with cause ``wall_limit``); None for no limit.
+        approach_timeout: simulated time [s] the kicker may take to reach its
+            kick pose behind the ball; past it the game is recorded as ``error``
+            with cause ``controller_timeout`` (the behaviour's own default is 40 s).
     """
 
     runner: str = "physics"
@@ -63,6 +66,7 @@ class ValidateConfig:
     compare_models: tuple[tuple[str, dict[str, Any]], ...] = ()
     physics_dt: float | None = None
     wall_limit: float | None = None
+    approach_timeout: float = 40.0
 
     def __post_init__(self) -> None:
         if self.runner not in RUNNERS and not self.runner.startswith("module:"):
@@ -71,7 +75,7 @@ class ValidateConfig:
                 f"unknown runner {self.runner!r}; choose {', '.join(RUNNERS)} "
                 "(or module:<python module> with a play(spec, config) function)",
             )
-        for name in ("time_cap", "reach", "record_hz", "video_fps"):
+        for name in ("time_cap", "reach", "record_hz", "video_fps", "approach_timeout"):
             v = getattr(self, name)
             if not (math.isfinite(v) and v > 0):
                 raise InvalidInput(f"--{name.replace('_', '-')}", f"must be > 0, got {v!r}")
@@ -80,6 +84,10 @@ class ValidateConfig:
                 "--record-hz",
                 f"trajectories are sampled at 50 Hz or faster, got {self.record_hz!r}",
             )
+        if self.wall_limit is not None and not (
+            math.isfinite(self.wall_limit) and self.wall_limit > 0
+        ):
+            raise InvalidInput("--wall-limit", f"must be > 0, got {self.wall_limit!r}")
         if not (math.isfinite(self.ball_offset) and self.ball_offset >= 0):
             raise InvalidInput("--ball-offset", f"must be >= 0, got {self.ball_offset!r}")
 

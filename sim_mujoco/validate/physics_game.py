@@ -104,7 +104,13 @@ class _Decision:
 class _Game:
     def __init__(self, spec: GameSpec, config: ValidateConfig) -> None:
         from controllers import KickTable
-        from controllers.behaviours import ApproachAndKick, Goalkeeper, GoToBall, GoToPose
+        from controllers.behaviours import (
+            ApproachAndKick,
+            ApproachTimeouts,
+            Goalkeeper,
+            GoToBall,
+            GoToPose,
+        )
         from controllers.kick import KickController
         from sim_mujoco.runner import controller_observation
         from sim_mujoco.scene import SceneConfig
@@ -140,11 +146,21 @@ class _Game:
         self.dt = self.walks[w.robot_names[0]].config.control_dt
         self.substeps = max(1, round(self.dt / w.timestep))
         self.dt = self.substeps * w.timestep
+        timeouts = ApproachTimeouts(approach=config.approach_timeout)
         self._kickers = {
-            n: ApproachAndKick(walk=self.walks[n], kick=kicks[n], table=self.table)
+            n: ApproachAndKick(
+                walk=self.walks[n],
+                kick=kicks[n],
+                table=self.table,
+                timeouts=timeouts,
+                field=self.field,
+            )
             for n in self.ours
         }
-        self._goto = {n: GoToPose(walk=self.walks[n], timeout=1e9) for n in self.ours}
+        # Team-mates wait where they were sent for as long as the game lasts.
+        self._goto = {
+            n: GoToPose(walk=self.walks[n], timeout=math.inf, field=self.field) for n in self.ours
+        }
         self.behaviour: dict[str, Any] = {}
         self.mode: dict[str, str] = {}
         for n in self.theirs:
@@ -167,7 +183,8 @@ class _Game:
             s = w.robot_state(n)
             hold.reset(self.observe(w, n), self._pose(s.position[0], s.position[1], s.heading))
             self.behaviour[n], self.mode[n] = hold, "hold"
-        self.fallen: dict[str, float] = {}
+        self.fallen: dict[str, float] = {}  # robot -> simulated time of its fall [s]
+        self.fall_detector: dict[str, str] = {}  # robot -> "world" or "controller"
         self.possession_time = 0.0
         self.t_wall0 = time.perf_counter()
         self.video: GameVideo | None = None
@@ -237,8 +254,15 @@ class _Game:
                 w.step(1)
                 after_step()
         for n in w.robot_names:
-            if n not in self.fallen and w.is_fallen(n):
-                self.fallen[n] = w.time
+            if n in self.fallen:
+                continue
+            # Two detectors: the world's (trunk past 1 rad or sunk to half height) and the
+            # behaviour's own (trunk past 0.8 rad), after which the controller gives up
+            # and holds its joints. Either one takes the robot out of the game.
+            if w.is_fallen(n):
+                self.fallen[n], self.fall_detector[n] = w.time, "world"
+            elif self.behaviour[n].status.value == "fell":
+                self.fallen[n], self.fall_detector[n] = w.time, "controller"
         ball = self.ball()
         if any(
             math.hypot(ball[0] - x, ball[1] - y) <= PHYSICS_REACH
@@ -576,7 +600,7 @@ class _Game:
             "kicks": kicks,
             "possession": self.possession_time / total if total > 0 else None,
             "falls": [
-                {"robot": n, "time": t}
+                {"robot": n, "time": t, "detected_by": self.fall_detector[n]}
                 for n, t in sorted(self.fallen.items(), key=lambda kv: kv[1])
             ],
             "video_error": self.video.error if self.video is not None else None,

@@ -31,39 +31,57 @@ def _plot_time_errors(
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
+    import numpy as np
 
-    fig, axes = plt.subplots(1, 2, figsize=(11, 4), sharey=True)
-    drawn = False
+    fig, axes = plt.subplots(1, 2, figsize=(11, 4.2), sharey=True)
+    everything: list[float] = []
     for ax, basis in zip(axes, ("measured", "planned")):
         for k, name in enumerate(models):
             colour = MODEL_COLOURS[k % len(MODEL_COLOURS)]
-            first = True
-            for rec in records:
-                for kick in rec.get("kicks", []):
-                    for e in kick.get("analysis", {}).get("time_errors", []):
-                        if e["model"] != name or e["basis"] != basis or not e.get("curve"):
-                            continue
-                        xs, ys = zip(*e["curve"])
-                        ax.plot(
-                            xs, ys, color=colour, alpha=0.5, lw=1, label=name if first else None
-                        )
-                        first = False
-                        drawn = True
+            curves = [
+                np.asarray(e["curve"], dtype=float)
+                for rec in records
+                for kick in rec.get("kicks", [])
+                for e in kick.get("analysis", {}).get("time_errors", [])
+                if e["model"] == name and e["basis"] == basis and e.get("curve")
+            ]
+            if not curves:
+                continue
+            # Thin lines per kick (fainter the more kicks), a thick line for the median.
+            alpha = max(0.12, min(0.5, 4.0 / len(curves)))
+            for c in curves:
+                ax.plot(c[:, 0], c[:, 1], color=colour, alpha=alpha, lw=0.8)
+            pts = np.concatenate(curves)
+            pts = pts[np.isfinite(pts).all(axis=1)]
+            everything.extend(pts[:, 1].tolist())
+            edges = np.arange(0.0, pts[:, 0].max() + 0.2, 0.2)
+            centres, medians = [], []
+            for lo, hi in zip(edges, edges[1:]):
+                inside = pts[(pts[:, 0] >= lo) & (pts[:, 0] < hi), 1]
+                if len(inside) >= 3:
+                    centres.append(0.5 * (lo + hi))
+                    medians.append(float(np.median(inside)))
+            ax.plot(centres, medians, color=colour, lw=2.2, label=f"{name} ({len(curves)} kicks)")
         ax.axhline(0.0, color="k", lw=0.5)
         ax.set_xlabel("distance covered [m]")
-        ax.set_title(f"{basis} length")
+        titles = {"measured": "given the distance the ball covered", "planned": "given the plan"}
+        ax.set_title(titles[basis])
         ax.grid(alpha=0.3)
-    axes[0].set_ylabel("model time - physics time [s]")
-    for ax in axes:
         if ax.get_legend_handles_labels()[0]:
-            ax.legend(loc="best", fontsize=8)
-            break
-    fig.suptitle("Time to reach each point of the ball's path: model against physics")
+            ax.legend(loc="lower left", fontsize=8)
+    if not everything:
+        plt.close(fig)
+        return None
+    # A ball creeping to rest makes the last centimetres' errors huge; keep the bulk in view.
+    lo, hi = np.percentile(everything, [1, 99])
+    pad = 0.1 * max(hi - lo, 0.2)
+    axes[0].set_ylim(min(lo, 0.0) - pad, max(hi, 0.0) + pad)
+    axes[0].set_ylabel("model time - physics time [s]")
+    fig.suptitle("Time to reach each point of the ball's path: model against physics (median bold)")
     fig.tight_layout()
-    if drawn:
-        fig.savefig(out, dpi=110)
+    fig.savefig(out, dpi=110)
     plt.close(fig)
-    return out if drawn else None
+    return out
 
 
 def _plot_endpoints(records: Sequence[dict[str, Any]], out: Path) -> Path | None:
@@ -86,9 +104,7 @@ def _plot_endpoints(records: Sequence[dict[str, Any]], out: Path) -> Path | None
             ax.plot([fr[0], pe[0]], [fr[1], pe[1]], color="#ffe14d", lw=1, alpha=0.8)
             ax.plot(pe[0], pe[1], "x", color="#ffe14d", ms=6)
             if rest is not None:
-                ax.plot(
-                    [fr[0], rest[0]], [fr[1], rest[1]], color="white", lw=0.8, ls="--", alpha=0.8
-                )
+                ax.plot([fr[0], rest[0]], [fr[1], rest[1]], color="white", lw=1.2, ls="--")
                 ax.plot(rest[0], rest[1], "o", color="#ffa500", ms=5, mec="k", mew=0.5)
             drawn = True
     ax.plot([], [], "x-", color="#ffe14d", label="planned end")
@@ -112,18 +128,32 @@ def _plot_success(setups: Sequence[dict[str, Any]], out: Path) -> Path | None:
 
     if not setups:
         return None
-    labels = [f"{s['layout']} {s['kick_length']:g} m\n{s['strategy']}" for s in setups]
-    phys = [s["success_rate"] or 0.0 for s in setups]
-    twod = [s["twod_success_rate"] or 0.0 for s in setups]
+
+    def label(s: dict[str, Any]) -> str:
+        used = s.get("kick_length_used")
+        kick = f"{used:.1f} m" if used is not None else f"{s['kick_length']:g} m"
+        return f"{s['layout']}, {kick} kicks\n{s['strategy']}"
+
     x = np.arange(len(setups))
-    fig, ax = plt.subplots(figsize=(max(5, 1.3 * len(setups) + 2), 4))
-    ax.bar(x - 0.2, phys, 0.4, label="physics", color="#1f5fd0")
-    ax.bar(x + 0.2, twod, 0.4, label="2D simulator", color="#999999")
-    ax.set_xticks(x, labels, fontsize=8)
-    ax.set_ylim(0, 1)
-    ax.set_ylabel("success rate")
-    ax.legend()
-    ax.set_title("Success under physics and in 2D, per strategy")
+    fig, ax = plt.subplots(figsize=(max(5, 1.5 * len(setups) + 2), 4.2))
+    played = [s.get("played", s["games"] - s.get("errors", 0)) for s in setups]
+    for offset, key, name, colour in (
+        (-0.2, "success_rate", "physics", "#1f5fd0"),
+        (0.2, "twod_success_rate", "2D simulator", "#999999"),
+    ):
+        rates = [s[key] for s in setups]
+        ax.bar(x + offset, [r or 0.0 for r in rates], 0.4, label=name, color=colour)
+        for xi, r, n in zip(x, rates, played):
+            # The count above each bar: a 0 % bar is otherwise invisible.
+            text = "–" if r is None else f"{round(r * n)}/{n}"
+            ax.text(xi + offset, (r or 0.0) + 0.02, text, ha="center", va="bottom", fontsize=8)
+    ax.set_xticks(x, [label(s) for s in setups], fontsize=8)
+    ax.set_ylim(0, 1.12)
+    ax.set_yticks(np.linspace(0, 1, 6))
+    ax.set_ylabel("success rate (games physics played to an end)")
+    ax.legend(loc="upper left", fontsize=8)
+    ax.set_title("Success under physics and in 2D, per strategy (same layouts)")
+    ax.grid(axis="y", alpha=0.3)
     fig.tight_layout()
     fig.savefig(out, dpi=110)
     plt.close(fig)
@@ -183,6 +213,13 @@ def write_report(root: Path, results: dict[str, Any]) -> Path:
             f"{_fmt(s['twod_kicks'], '.1f')} | {_pct(s['possession'])} | "
             f"{_fmt(s['falls'], '.2f')} |"
         )
+    lines.append("")
+    lines.append(
+        "*success 2D*: the same layouts in `kickplan evaluate`'s 2D simulator, with the kick "
+        "length physics planned with; both success columns count the games physics played to an "
+        "end (errors left out); *same result*: both scored or both failed. Times, kicks and "
+        "possession are over won games."
+    )
     lines.append("")
     lines.append(
         "Outcomes (outcome/cause): " + ", ".join(f"{k}: {v}" for k, v in summary["causes"].items())
