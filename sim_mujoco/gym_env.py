@@ -159,7 +159,7 @@ class KickPlanMujocoEnv(gym.Env):
         self._index, self._kicks, self._misses = k, 0, 0
         self._outcome = self._cause = None
         self._over = False
-        info = self._info()
+        info = self._reset_info()
         if skipped:
             info["skipped"] = skipped
         return self._observation(), info
@@ -200,8 +200,8 @@ class KickPlanMujocoEnv(gym.Env):
         r = self.reward_config
         dt = g.world.time - t0
         reward = r.outcome_reward(event) - r.time_cost_per_s * dt - r.kick_cost
-        info = self._info()
-        info.update(event=event, kick_length=executed, direction_rad=direction)
+        info = self._step_info(event)
+        info["kick_length"] = executed  # within the kick table's range
         if error is not None:
             info["error"] = error
         return self._observation(), float(reward), terminated, truncated, info
@@ -261,7 +261,17 @@ class KickPlanMujocoEnv(gym.Env):
             ball, ours, theirs, kicker, gk, time_s, self._kicks, ours_up, theirs_up
         )
 
-    def _info(self) -> dict[str, Any]:
+    def _reset_info(self) -> dict[str, Any]:
+        g = self._game
+        return {
+            "layout": g.spec.source,
+            "layout_index": self._index,
+            "seed": self._cursor.seed,
+            "kick_length_note": g.length_note,
+        }
+
+    def _step_info(self, event: str) -> dict[str, Any]:
+        """The 2D env's step keys (evaluate's record, ``event``, ``layout_index``) and ``falls``."""
         g = self._game
         t = g.world.time
         return {
@@ -272,11 +282,9 @@ class KickPlanMujocoEnv(gym.Env):
             "kicks": self._kicks,
             "possession": g.possession_time / t if t > 0 else 1.0,
             "intersected": None,
-            "falls": sorted(g.fallen),
-            "kick_length_note": g.length_note,
-            "layout": g.spec.source,
+            "event": event,
             "layout_index": self._index,
-            "seed": self._cursor.seed,
+            "falls": sorted(g.fallen),
         }
 
 

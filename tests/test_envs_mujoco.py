@@ -57,7 +57,8 @@ def test_one_kick_scores_through_the_env():
     env = gym.make(ENV_MUJOCO, render_mode="rgb_array", validate={"time_cap": 30.0})
     obs, info = env.reset(seed=0, options={"layout": ONE_KICK_GOAL})
     lay = env.unwrapped.layout
-    assert obs in env.observation_space and info["outcome"] == "running"
+    assert obs in env.observation_space and info["layout"] == "custom"
+    assert info["kick_length_note"] is None  # 2 m is within the kick table's range
     assert obs[lay.ball] == pytest.approx([2.6, 0.0], abs=0.01)
     assert list(obs[lay.teammate_mask]) == [1, 0, 0] and obs[lay.kicker][0] == 1
     with pytest.raises(InvalidKickAction, match="outside"):
