@@ -30,6 +30,7 @@ from kickplan.envs.kick2d import KickPlan2DEnv
 from kickplan.envs.observation import ObservationLayout
 from kickplan.envs.options import RewardConfig
 from kickplan.envs.policies import StrategyPolicy
+from kickplan.envs.vector import make_vector_env
 
 __all__ = [
     "ENV_2D",
@@ -40,6 +41,7 @@ __all__ = [
     "ObservationLayout",
     "RewardConfig",
     "StrategyPolicy",
+    "make_vector_env",
     "EnvOptionError",
     "EpisodeOver",
     "InvalidKickAction",
