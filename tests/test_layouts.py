@@ -78,3 +78,16 @@ def test_uniform_draws_are_numpys_uniform():
         assert layouts._uniform(b, x0, x1, y0, y1) == expected
     with pytest.raises(GameError, match="empty region"):
         layouts._uniform(np.random.default_rng(0), 1.0, 0.0, 0.0, 1.0)
+
+
+def test_seeded_rng_is_default_rng_of_the_list():
+    """seeded_rng's uint32 fast path gives default_rng(list)'s stream (and big words fall back)."""
+    import numpy as np
+
+    from kickplan.game.layouts import seeded_rng
+
+    for words in ([0, 1, 2], [7, 2, 41, 0x9A3E], [2**32 - 1, 1, 0], [2**40, 2, 3]):
+        expected = np.random.default_rng(words).random(5).tolist()
+        assert seeded_rng(words).random(5).tolist() == expected
+    with pytest.raises(ValueError):
+        seeded_rng([-1, 1, 0])  # as default_rng: seeds are non-negative

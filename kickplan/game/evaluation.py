@@ -24,7 +24,7 @@ from kickplan.errors import InvalidInput
 from kickplan.game.config import GameConfig, GameError
 from kickplan.game.expert_builder import build_expert_table, default_config
 from kickplan.game.expert_table import ExpertTable, default_table_path, load_expert_table
-from kickplan.game.layouts import LAYOUT_KINDS, Layout, make_layout
+from kickplan.game.layouts import LAYOUT_KINDS, Layout, make_layout, seeded_rng
 from kickplan.game.simulator import Game, play
 from kickplan.game.strategies import STRATEGIES, Policy, make_policy
 
@@ -116,7 +116,7 @@ class GameTask:
 
 def game_rng(seed: int, kind: str, index: int) -> np.random.Generator:
     """The draws of the games on layout ``index`` of ``kind`` (the same for every strategy)."""
-    return np.random.default_rng([int(seed), LAYOUT_KINDS[kind], int(index), 0x9A3E])
+    return seeded_rng((seed, LAYOUT_KINDS[kind], index, 0x9A3E))
 
 
 def game_tasks(cfg: EvalConfig) -> list[GameTask]:

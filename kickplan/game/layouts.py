@@ -32,7 +32,7 @@ from kickplan.game.config import GameError
 from kickplan.params import PlannerParams
 from kickplan.scenario import Scenario
 
-__all__ = ["Layout", "LAYOUT_KINDS", "make_layout", "make_layouts", "layout_rng"]
+__all__ = ["Layout", "LAYOUT_KINDS", "make_layout", "make_layouts", "layout_rng", "seeded_rng"]
 
 #: Layout kinds and the stream number each seeds its generator with.
 LAYOUT_KINDS: dict[str, int] = {"random": 1, "attack": 2}
@@ -85,9 +85,22 @@ class Layout:
         return {"layout": self.kind, "layout_index": self.index, **d}
 
 
+def seeded_rng(words: Sequence[int]) -> np.random.Generator:
+    """``np.random.default_rng(list(words))``, faster when every word fits 32 bits.
+
+    SeedSequence splits each int into 32-bit words; for ints below 2**32 that is
+    the int itself, so a uint32 array is the same entropy without the per-call
+    coercion of a Python list (a third of the cost; the env resets per game).
+    """
+    ints = [int(w) for w in words]
+    if all(0 <= w < 2**32 for w in ints):
+        return np.random.default_rng(np.array(ints, dtype=np.uint32))
+    return np.random.default_rng(ints)
+
+
 def layout_rng(seed: int, kind: str, index: int) -> np.random.Generator:
     """The generator layout ``index`` of ``kind`` is drawn from."""
-    return np.random.default_rng([int(seed), LAYOUT_KINDS[kind], int(index)])
+    return seeded_rng((seed, LAYOUT_KINDS[kind], index))
 
 
 def _uniform(rng: np.random.Generator, x0: float, x1: float, y0: float, y1: float) -> Point:
@@ -105,7 +118,7 @@ def _uniform(rng: np.random.Generator, x0: float, x1: float, y0: float, y1: floa
 
 def _ball_near(rng: np.random.Generator, robot: Point, offset: float, f: Field) -> Point:
     for _ in range(1000):
-        a = rng.uniform(-math.pi, math.pi)
+        a = -math.pi + 2.0 * math.pi * rng.random()  # rng.uniform(-pi, pi)'s number, faster
         b = (robot[0] + offset * math.cos(a), robot[1] + offset * math.sin(a))
         if f.contains(*b):
             return b
