@@ -7,6 +7,14 @@ process** as soon as it finishes (the driver writes the files, so Ray workers
 need no shared disk). Because a game's result depends only on its spec and the
 config, all backends give the same records for the same seed.
 
+Physics games run each in a fresh process (a pool worker or Ray worker that
+exits after one game; ``--workers 1`` too). The controllers' floating point is
+not independent of what the process ran before: the same game played after
+another one differed by about 1e-12 m, and a long game is chaotic enough
+(contacts, falls) that such a difference changed its outcome. A fresh process
+per game costs about 1.2 s of imports and gives the same game the same result
+on every backend.
+
 A worker that dies (killed, out of memory, a crash in C) is detected: in the
 process pool, the games in flight when the pool broke are replayed one at a
 time in fresh single-worker pools, so only the game that kills its worker is
@@ -25,7 +33,7 @@ from sim_mujoco.validate.config import ValidateConfig
 from sim_mujoco.validate.execute import GameOutput, error_output, execute_game
 from sim_mujoco.validate.games import GameSpec
 
-__all__ = ["BACKENDS", "run_games"]
+__all__ = ["BACKENDS", "run_games", "fresh_process_per_game"]
 
 BACKENDS = ("local", "ray")
 
@@ -45,7 +53,7 @@ def run_games(
     if workers < 1:
         raise InvalidInput("--workers", f"must be >= 1, got {workers}")
     if backend == "local":
-        if workers == 1:
+        if workers == 1 and not fresh_process_per_game(config):
             for spec in specs:
                 on_done(execute_game(spec, config))
         else:
@@ -58,10 +66,17 @@ def run_games(
         )
 
 
-def _pool(workers: int) -> cf.ProcessPoolExecutor:
+def fresh_process_per_game(config: ValidateConfig) -> bool:
+    """Whether each game gets a process of its own (the physics runner: see the module doc)."""
+    return config.runner == "physics"
+
+
+def _pool(workers: int, fresh: bool = False) -> cf.ProcessPoolExecutor:
     # spawn: a worker never inherits an OpenGL context or numba threads from the driver.
     return cf.ProcessPoolExecutor(
-        max_workers=workers, mp_context=multiprocessing.get_context("spawn")
+        max_workers=workers,
+        mp_context=multiprocessing.get_context("spawn"),
+        max_tasks_per_child=1 if fresh else None,
     )
 
 
@@ -69,7 +84,8 @@ def _run_pool(
     specs: Sequence[GameSpec], config: ValidateConfig, on_done: OnDone, workers: int
 ) -> None:
     suspects: list[GameSpec] = []
-    pool = _pool(workers)
+    fresh = fresh_process_per_game(config)
+    pool = _pool(workers, fresh)
     try:
         futures = {pool.submit(execute_game, s, config): s for s in specs}
         for fut in cf.as_completed(futures):
@@ -119,7 +135,9 @@ def _run_ray(
             ray.init(num_cpus=workers, log_to_driver=False, include_dashboard=False)
         started = True
     try:
-        task = ray.remote(num_cpus=1, max_retries=0)(execute_game)
+        # max_calls=1: the worker process exits after its game (a fresh one per game).
+        calls = 1 if fresh_process_per_game(config) else 0
+        task = ray.remote(num_cpus=1, max_retries=0, max_calls=calls)(execute_game)
         config_ref = ray.put(config)
         pending = {task.remote(s, config_ref): s for s in specs}
         while pending:
