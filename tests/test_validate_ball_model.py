@@ -95,7 +95,10 @@ def test_plan_evaluate_and_validate_take_the_fitted_file(ball_model, tmp_path, c
     args += ["--ball-model", str(path), "--compare-model", str(path), "--json"]
     assert main(["validate", *args]) == 0
     summary = json.loads(capsys.readouterr().out)
-    names = {m["name"] for m in summary["models"]}
-    assert {"constant", "planner", "fitted", "fitted_deceleration"} <= names
-    assert {e["model"] for e in summary["time_errors"].values()} >= {"constant", "fitted"}
-    assert set(summary["reach"]["models"]) >= {"constant", "fitted", "physics_ball"}
+    models = {m["name"]: m for m in summary["models"]}
+    assert {"constant", "planner", "deceleration", "fitted_constant"} <= set(models)
+    # The file's planner model is the planner's: listed once, under "planner".
+    assert {"fitted", "fitted_deceleration"} <= set(models["planner"]["same_as"])
+    assert models["planner"]["type"] == planner_type
+    assert {e["model"] for e in summary["time_errors"].values()} >= {"constant", "planner"}
+    assert set(summary["reach"]["models"]) >= {"constant", "planner", "physics_ball"}

@@ -36,17 +36,32 @@ from sim_mujoco.validate.config import ValidateConfig
 __all__ = ["comparison_models", "analyse_kick", "analyse_run", "setups_table"]
 
 
-def comparison_models(config: ValidateConfig) -> list[NamedModel]:
-    """The models the timing report compares: constant speed, the planner's, the turf's, extras."""
+def comparison_models(config: ValidateConfig) -> tuple[list[NamedModel], dict[str, list[str]]]:
+    """The models the timing report compares: constant speed, the planner's, the turf's, extras.
+
+    A model equal to one listed before it (the planner's model is usually also one of
+    the ``--compare-model`` fits) is listed once; returns the models and, per kept
+    name, the names it also stands for.
+    """
     p = config.params
-    out = [NamedModel("constant", BallModel("constant", ball_speed=p.ball_speed))]
+    candidates = [NamedModel("constant", BallModel("constant", ball_speed=p.ball_speed))]
     pm = p.ball_model
     if pm.kind != "constant":
-        out.append(NamedModel("planner", pm))
-    out.append(NamedModel("deceleration", BallModel("deceleration", deceleration=pm.deceleration)))
+        candidates.append(NamedModel("planner", pm))
+    # SPEC section 3's deceleration model with its default rate (the turf's nominal one).
+    candidates.append(NamedModel("deceleration", BallModel("deceleration")))
     for name, d in config.compare_models:
-        out.append(NamedModel(name, ball_model_from_dict(d, source=name)))
-    return out
+        candidates.append(NamedModel(name, ball_model_from_dict(d, source=name)))
+    out: list[NamedModel] = []
+    aliases: dict[str, list[str]] = {}
+    for m in candidates:
+        same = next((o for o in out if o.model.to_dict() == m.model.to_dict()), None)
+        if same is None:
+            out.append(m)
+            aliases[m.name] = []
+        else:
+            aliases[same.name].append(m.name)
+    return out, aliases
 
 
 def _walkers(kick: dict[str, Any], exclude: Sequence[str], speed: float) -> list[Walker]:
@@ -193,7 +208,7 @@ def analyse_run(
     records: Sequence[dict[str, Any]], root: Path, config: ValidateConfig
 ) -> dict[str, Any]:
     """Fill each kick's ``analysis`` and return the run's summary."""
-    models = comparison_models(config)
+    models, aliases = comparison_models(config)
     all_errors: list[dict[str, Any]] = []
     reach_rows: list[tuple[str | None, dict[str, Any]]] = []
     approach_err = []
@@ -234,7 +249,15 @@ def analyse_run(
             "interception_disagree_rate": wrong_interception / n if n else None,
         }
     return {
-        "models": [{"name": m.name, **m.model.to_dict(), "source": m.model.source} for m in models],
+        "models": [
+            {
+                "name": m.name,
+                **m.model.to_dict(),
+                "source": m.model.source,
+                "same_as": aliases.get(m.name, []),
+            }
+            for m in models
+        ],
         "time_errors": summarize_time_errors(all_errors),
         "reach": reach,
         "approach_error_s": {

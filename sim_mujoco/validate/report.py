@@ -288,8 +288,9 @@ def write_report(root: Path, results: dict[str, Any]) -> Path:
         + "; ".join(
             f"`{m['name']}` = {m['type']} "
             + ", ".join(
-                f"{k} {v:g}" for k, v in m.items() if k in ("ball_speed", "deceleration", "drag")
+                f"{k} {v:.4g}" for k, v in m.items() if k in ("ball_speed", "deceleration", "drag")
             )
+            + (f" (also {', '.join(m['same_as'])})" if m.get("same_as") else "")
             for m in summary["models"]
         )
     )
