@@ -595,6 +595,11 @@ class _Game:
         record = {
             "outcome": outcome,
             "cause": cause,
+            "error": (
+                "three kicks in a row ended without the foot touching the ball"
+                if cause == "kick_missed_ball"
+                else None
+            ),
             "success": outcome == "goal",
             "time_s": total,
             "kicks": kicks,
