@@ -1,0 +1,63 @@
+"""``kickplan validate --video``: the broadcast-camera video of a game (skipped without OpenGL)."""
+
+from __future__ import annotations
+
+import io
+
+import pytest
+
+pytest.importorskip("mujoco")
+
+pytestmark = pytest.mark.physics
+
+SCENARIO = {
+    "ball": [2.6, 0.0],
+    "teammates": [[2.3, 0.0]],
+    "opponents": [[-3.5, 2.5]],
+    "kick_lengths": [2.0],
+}
+
+
+def _world():
+    from kickplan.scenario import parse_scenario
+    from sim_mujoco.world import World
+
+    return World.from_scenario(parse_scenario(SCENARIO))
+
+
+def test_frames_every_period_of_simulated_time_make_a_video():
+    import imageio.v3 as iio
+
+    from sim_mujoco.validate.video import VIDEO_SIZE, GameVideo
+
+    world = _world()
+    video = GameVideo(world.model, world.data, "game", fps=25.0)
+    if video.error is not None:
+        pytest.skip(video.error)
+    # Called on every physics step for 0.21 s: frames at 0, 0.04, ..., 0.2 s.
+    while world.time < 0.21:
+        video.maybe_add(world.time)
+        world.step(1)
+    assert video.frames == 6
+    data, ext = video.finish()
+    assert data is not None and ext in ("mp4", "gif")
+    frames = iio.imread(io.BytesIO(data), index=None, extension=f".{ext}")
+    assert frames.shape[0] == 6 and frames.shape[1:3] == (VIDEO_SIZE[1], VIDEO_SIZE[0])
+    # The turf fills the middle of the broadcast view: mostly green there.
+    r, g, b = frames[0][VIDEO_SIZE[1] // 2, VIDEO_SIZE[0] // 2].astype(int)
+    assert g > r and g > b
+
+
+def test_no_opengl_costs_the_video_not_the_game(monkeypatch):
+    from sim_mujoco.errors import RenderUnavailable
+    from sim_mujoco.validate import video as video_module
+
+    def unavailable(*args, **kwargs):
+        raise RenderUnavailable("no OpenGL here")
+
+    monkeypatch.setattr(video_module, "_ShadowlessRenderer", unavailable)
+    world = _world()
+    video = video_module.GameVideo(world.model, world.data, "game", fps=25.0)
+    video.maybe_add(world.time)
+    assert video.error == "no video: no OpenGL here"
+    assert video.finish() == (None, "mp4")
