@@ -7,6 +7,8 @@ import placo
 from kickplan_models import kidsize
 from kickplan_models.kidsize import constants as robot
 
+from controllers.native_stderr import native_stderr_silenced
+
 __all__ = ["load_robot", "joint_vector", "set_joints", "gravity_feedforward", "KP", "DAMPING"]
 
 #: Position gain of each actuator [N·m/rad], in actuator order.
@@ -17,7 +19,8 @@ DAMPING = np.array([robot.JOINT_SERVO[n].damping for n in robot.JOINT_NAMES])
 
 def load_robot() -> placo.HumanoidRobot:
     """A fresh placo model of the robot, built from the shipped URDF."""
-    return placo.HumanoidRobot(str(kidsize.urdf_path()))
+    with native_stderr_silenced():  # placo's head-camera warning (see native_stderr)
+        return placo.HumanoidRobot(str(kidsize.urdf_path()))
 
 
 def joint_vector(model: placo.RobotWrapper) -> np.ndarray:

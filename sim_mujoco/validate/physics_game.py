@@ -137,12 +137,11 @@ class _Game:
         self.theirs = [n for n in w.robot_names if n.startswith("theirs")]
         gk = self.scenario.opponent_goalkeeper
         self.goalkeeper = f"theirs_{gk}" if gk is not None else None
-        from sim_mujoco.validate.quiet import native_stderr_silenced
         from sim_mujoco.validate.walking import HorizonWalk
 
-        with native_stderr_silenced():  # placo's head-camera warning, once per robot model
-            self.walks = {n: HorizonWalk() for n in w.robot_names}
-            kicks = {n: KickController() for n in self.ours}
+        # (controllers.placo_model silences placo's head-camera warning per robot model.)
+        self.walks = {n: HorizonWalk() for n in w.robot_names}
+        kicks = {n: KickController() for n in self.ours}
         self.dt = self.walks[w.robot_names[0]].config.control_dt
         self.substeps = max(1, round(self.dt / w.timestep))
         self.dt = self.substeps * w.timestep

@@ -2,8 +2,9 @@
 
 placo's ``HumanoidRobot`` prints "Can't find head frames in the model,
 camera_look_at won't work" from C++ each time a robot model is loaded (the
-kid-size robot has no head camera, and nothing here looks through one); a game
-loads about twenty, which buries the progress bar and real messages. Python's
+kid-size robot has no head camera, and nothing here looks through one); a
+physics game loads about twenty, a kick calibration or a benchmark dozens,
+which buries progress bars and real messages. Python's
 ``sys.stderr`` cannot catch C++ output, so the block swaps file descriptor 2.
 """
 
