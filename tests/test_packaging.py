@@ -15,7 +15,10 @@ def _declared_packages() -> set[str]:
     return set(config["tool"]["setuptools"]["packages"])
 
 
-def test_every_subpackage_is_declared() -> None:
+def test_every_subpackage_and_data_folder_is_declared() -> None:
+    # A folder of data files without __init__.py (a shipped table, model files)
+    # is left out of the wheel unless it is listed too: a plain `pip install .`
+    # would then miss it, while an editable install still finds it.
     declared = _declared_packages()
     found = set()
     for top, name in (
@@ -24,8 +27,12 @@ def test_every_subpackage_is_declared() -> None:
         ("controllers", "controllers"),
         ("models", "kickplan_models"),
     ):
-        for init in (ROOT / top).rglob("__init__.py"):
-            rel = init.parent.relative_to(ROOT / top)
+        for folder in [ROOT / top, *(ROOT / top).rglob("*")]:
+            if not folder.is_dir() or folder.name == "__pycache__":
+                continue
+            if not any(f.is_file() for f in folder.iterdir()):
+                continue
+            rel = folder.relative_to(ROOT / top)
             found.add(".".join((name, *rel.parts)) if rel.parts else name)
     missing = sorted(found - declared)
     assert not missing, f"add these to [tool.setuptools] packages in pyproject.toml: {missing}"
