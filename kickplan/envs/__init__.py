@@ -15,7 +15,9 @@
     obs, info = env.reset(seed=0)
 
 Gymnasium 1.x no longer reads the ``gymnasium.envs`` entry point that
-pyproject.toml declares, so without the import use the module-prefixed id,
+pyproject.toml declares. A wheel install registers the ids when gymnasium is
+imported (``kickplan-gymnasium.pth`` and ``_kickplan_gym.py``); in an editable
+install, without this import use the module-prefixed id
 ``gym.make("kickplan.envs:kickplan/KickPlan2D-v0")``: gymnasium imports this
 package first.
 """
@@ -24,6 +26,7 @@ from __future__ import annotations
 
 import gymnasium
 
+import _kickplan_gym
 from kickplan.envs.actions import KickActions
 from kickplan.envs.errors import EnvOptionError, EpisodeOver, InvalidKickAction, UnknownOption
 from kickplan.envs.kick2d import KickPlan2DEnv
@@ -51,17 +54,11 @@ __all__ = [
 ENV_2D = "kickplan/KickPlan2D-v0"
 ENV_MUJOCO = "kickplan/KickPlanMujoco-v0"
 
-_ENTRY_POINTS = {
-    ENV_2D: "kickplan.envs.kick2d:KickPlan2DEnv",
-    ENV_MUJOCO: "sim_mujoco.gym_env:KickPlanMujocoEnv",
-}
 
 
 def register_envs() -> None:
     """Register both envs with gymnasium; a second call (or a second import) does nothing."""
-    for env_id, entry_point in _ENTRY_POINTS.items():
-        if env_id not in gymnasium.registry:
-            gymnasium.register(id=env_id, entry_point=entry_point)
+    _kickplan_gym.register(gymnasium)
 
 
 register_envs()
