@@ -11,6 +11,8 @@ after one or two kicks, so resets, layout drawing included, weigh heavily).
    checker wrappers), this process pinned to one core.
 2. ``SyncVectorEnv`` of 2 envs, pinned to the same core.
 3. ``AsyncVectorEnv`` of 2 envs (2 worker processes), on 2 cores.
+4. ``BatchedVectorEnv`` of 64 envs in 2 worker processes (32 each, one message
+   per worker per step), on 2 cores.
 
 The vector envs reset finished games within the step (``SAME_STEP``), so every
 step of every env is a kick. Warm-up: numba kernels compiled or loaded from
@@ -37,6 +39,7 @@ import numpy as np
 
 import kickplan.envs  # noqa: F401  (registers the ids)
 from kickplan.envs import ENV_2D, KickPlan2DEnv
+from kickplan.envs.batched import BatchedVectorEnv
 from kickplan.envs.vector import make_vector_env
 
 
@@ -134,6 +137,8 @@ def main() -> None:
     where = pin(set(all_cores))
     r = bench_vector(make_vector_env(2, asynchronous=True, **opts), args.kicks, args.repeats)
     print(line(f"AsyncVectorEnv, 2 envs in 2 workers, {where}", *r, 2) + " [target 5,000]")
+    r = bench_vector(BatchedVectorEnv(64, workers=2, **opts), args.kicks, args.repeats)
+    print(line(f"BatchedVectorEnv, 64 envs in 2 workers, {where}", *r, 2) + " [target 5,000]")
     print(f"load average after: {os.getloadavg()[0]:.2f}")
 
 

@@ -28,6 +28,7 @@ import gymnasium
 
 import _kickplan_gym
 from kickplan.envs.actions import KickActions
+from kickplan.envs.batched import BatchedVectorEnv
 from kickplan.envs.errors import EnvOptionError, EpisodeOver, InvalidKickAction, UnknownOption
 from kickplan.envs.kick2d import KickPlan2DEnv
 from kickplan.envs.observation import ObservationLayout
@@ -45,6 +46,7 @@ __all__ = [
     "RewardConfig",
     "StrategyPolicy",
     "make_vector_env",
+    "BatchedVectorEnv",
     "EnvOptionError",
     "EpisodeOver",
     "InvalidKickAction",
@@ -53,7 +55,6 @@ __all__ = [
 
 ENV_2D = "kickplan/KickPlan2D-v0"
 ENV_MUJOCO = "kickplan/KickPlanMujoco-v0"
-
 
 
 def register_envs() -> None:
