@@ -227,3 +227,27 @@ def test_execute_game_records_a_game_that_cannot_start():
     # The same game with the packaged table plays.
     assert execute_game(spec, ValidateConfig(runner="synthetic")).record["outcome"] != "error"
     assert os.environ.get("KICKPLAN_TEST_CRASH") != "1"
+
+
+@pytest.mark.physics
+def test_ray_backend_matches_local_under_physics(tmp_path):
+    # A game played inside a Ray worker came out ~1e-12 m off; the task now
+    # spawns the game's process, as the local pool does, and the records match.
+    ray = pytest.importorskip("ray", reason="ray is not installed (optional extra [ray])")
+    scenario = tmp_path / "short.json"
+    scenario.write_text(
+        '{"ball": [0.0, 0.0], "teammates": [[-0.3, 0.0], [1.5, 1.0]],'
+        ' "opponents": [[2.0, -0.5], [4.3, 0.0]], "kick_lengths": [2.0],'
+        ' "opponent_goalkeeper": 1}'
+    )
+    config = ValidateConfig(time_cap=8.0)
+    specs = scenario_games([scenario], None, ["planning"], 0)
+    local = _play_all(specs, config)
+    try:
+        remote = _play_all(specs, config, backend="ray", workers=1)
+    finally:
+        if ray.is_initialized():
+            ray.shutdown()
+    (game,) = local.values()
+    assert game.record["kicks"], "the game should have a kick to compare"
+    _same(local, remote)

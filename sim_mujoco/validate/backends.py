@@ -7,8 +7,11 @@ process** as soon as it finishes (the driver writes the files, so Ray workers
 need no shared disk). Because a game's result depends only on its spec and the
 config, all backends give the same records for the same seed.
 
-Physics games run each in a fresh process (a pool worker or Ray worker that
-exits after one game; ``--workers 1`` too). The controllers' floating point is
+Physics games run each in a fresh process (a spawned pool worker that exits
+after one game; ``--workers 1`` too; under Ray, the task spawns that process
+too, because a game played inside a Ray worker process itself came out about
+1e-12 m off the same game in a spawned process, while a process spawned from
+the Ray worker reproduces it exactly). The controllers' floating point is
 not independent of what the process ran before: the same game played after
 another one differed by about 1e-12 m, and a long game is chaotic enough
 (contacts, falls) that such a difference changed its outcome. A fresh process
@@ -33,7 +36,7 @@ from sim_mujoco.validate.config import ValidateConfig
 from sim_mujoco.validate.execute import GameOutput, error_output, execute_game
 from sim_mujoco.validate.games import GameSpec
 
-__all__ = ["BACKENDS", "run_games", "fresh_process_per_game"]
+__all__ = ["BACKENDS", "run_games", "fresh_process_per_game", "execute_in_fresh_process"]
 
 BACKENDS = ("local", "ray")
 
@@ -78,6 +81,17 @@ def _pool(workers: int, fresh: bool = False) -> cf.ProcessPoolExecutor:
         mp_context=multiprocessing.get_context("spawn"),
         max_tasks_per_child=1 if fresh else None,
     )
+
+
+def execute_in_fresh_process(spec: GameSpec, config: ValidateConfig) -> GameOutput:
+    """Play one game in a new spawned process (what a Ray task runs for physics games)."""
+    pool = _pool(1, fresh=True)
+    try:
+        return pool.submit(execute_game, spec, config).result()
+    except cf.process.BrokenProcessPool as exc:
+        return error_output(spec, config, "worker_died", f"the game's process died: {exc}")
+    finally:
+        pool.shutdown(wait=True)
 
 
 def _run_pool(
@@ -135,9 +149,11 @@ def _run_ray(
             ray.init(num_cpus=workers, log_to_driver=False, include_dashboard=False)
         started = True
     try:
-        # max_calls=1: the worker process exits after its game (a fresh one per game).
-        calls = 1 if fresh_process_per_game(config) else 0
-        task = ray.remote(num_cpus=1, max_retries=0, max_calls=calls)(execute_game)
+        # Physics: the task plays its game in a process it spawns (see the module doc),
+        # and max_calls=1 retires the Ray worker after it.
+        fresh = fresh_process_per_game(config)
+        run = execute_in_fresh_process if fresh else execute_game
+        task = ray.remote(num_cpus=1, max_retries=0, max_calls=1 if fresh else 0)(run)
         config_ref = ray.put(config)
         pending = {task.remote(s, config_ref): s for s in specs}
         while pending:
