@@ -65,7 +65,7 @@ def test_from_dir_fits_recorded_csv_trajectories(calibration, tmp_path, capsys):
 def test_from_dir_without_trajectories_is_an_input_error(tmp_path, capsys):
     assert main(["calibrate", "ball", "--from", str(tmp_path), "--out", str(tmp_path)]) == 2
     assert capsys.readouterr().err == (
-        f"kickplan calibrate: error: from: no trajectories in {tmp_path / 'trajectories'} "
+        f"kickplan calibrate ball: error: from: no trajectories in {tmp_path / 'trajectories'} "
         "(*.csv with header t,x,y)\n"
     )
 
@@ -79,7 +79,7 @@ def test_from_dir_without_trajectories_is_an_input_error(tmp_path, capsys):
 )
 def test_bad_options_exit_2(tmp_path, capsys, args, message):
     assert main(["calibrate", "ball", "--out", str(tmp_path), *args]) == 2
-    assert capsys.readouterr().err == f"kickplan calibrate: error: {message}\n"
+    assert capsys.readouterr().err == f"kickplan calibrate ball: error: {message}\n"
 
 
 def test_seed_picks_the_launch_directions(calibration, tmp_path, capsys):

@@ -74,14 +74,16 @@ def main(argv: Sequence[str] | None = None) -> int:
     """Run the command line; returns the exit code (2 for unusable input)."""
     parser = build_parser()
     args = parser.parse_args(argv)
+    # "calibrate ball", not just "calibrate", in messages.
+    name = " ".join(filter(None, (args.command, getattr(args, "calibrate_command", None))))
     try:
         code = args.func(args)
     except KickplanError as exc:
         # One line naming the bad field, no traceback (SPEC section 4).
-        print(f"kickplan {args.command}: error: {exc}", file=sys.stderr)
+        print(f"kickplan {name}: error: {exc}", file=sys.stderr)
         return 2
     except KeyboardInterrupt:
-        print(f"kickplan {args.command}: interrupted", file=sys.stderr)
+        print(f"kickplan {name}: interrupted", file=sys.stderr)
         return 130
     except BrokenPipeError:
         return 0
