@@ -17,6 +17,20 @@ __all__ = ["walk", "walk_rows", "arrival_times", "roll_possession", "zone_entrie
 
 
 @njit(cache=True)
+def _walk_one(pos, i, target_x, target_y, step, stop_at):
+    """Move row ``i`` of ``pos`` up to ``step`` [m] towards the target, ``stop_at`` [m] short."""
+    dx = target_x - pos[i, 0]
+    dy = target_y - pos[i, 1]
+    d = math.sqrt(dx * dx + dy * dy)
+    left = d - stop_at
+    if left <= 0.0:
+        return
+    m = step if step < left else left
+    pos[i, 0] += dx / d * m
+    pos[i, 1] += dy / d * m
+
+
+@njit(cache=True)
 def walk(pos, target_x, target_y, speed, stop_at, duration):
     """Move each robot of ``pos`` (n×2, in place) straight towards the target.
 
@@ -25,15 +39,7 @@ def walk(pos, target_x, target_y, speed, stop_at, duration):
     """
     step = speed * duration
     for i in range(pos.shape[0]):
-        dx = target_x - pos[i, 0]
-        dy = target_y - pos[i, 1]
-        d = math.sqrt(dx * dx + dy * dy)
-        left = d - stop_at
-        if left <= 0.0:
-            continue
-        m = step if step < left else left
-        pos[i, 0] += dx / d * m
-        pos[i, 1] += dy / d * m
+        _walk_one(pos, i, target_x, target_y, step, stop_at)
 
 
 @njit(cache=True)
@@ -41,16 +47,7 @@ def walk_rows(pos, rows, target_x, target_y, speed, stop_at, duration):
     """:func:`walk` for the rows ``rows`` of ``pos`` only (in place, no copy)."""
     step = speed * duration
     for k in range(rows.shape[0]):
-        i = rows[k]
-        dx = target_x - pos[i, 0]
-        dy = target_y - pos[i, 1]
-        d = math.sqrt(dx * dx + dy * dy)
-        left = d - stop_at
-        if left <= 0.0:
-            continue
-        m = step if step < left else left
-        pos[i, 0] += dx / d * m
-        pos[i, 1] += dy / d * m
+        _walk_one(pos, rows[k], target_x, target_y, step, stop_at)
 
 
 @njit(cache=True)
