@@ -42,12 +42,18 @@ import numpy as np
 
 from kickplan.envs.actions import KickActions
 from kickplan.envs.episodes import EpisodeCursor, check_reset_options
-from kickplan.envs.errors import EnvOptionError, EpisodeOver, UnknownOption
+from kickplan.envs.errors import EnvOptionError, EpisodeOver
 from kickplan.envs.kick2d import MAX_KICKS
 from kickplan.envs.observation import ObservationLayout
-from kickplan.envs.options import RewardConfig, check_kick_lengths, override, with_ball_model
+from kickplan.envs.options import (
+    RewardConfig,
+    check_env_options,
+    check_kick_lengths,
+    override,
+    with_ball_model,
+)
 from kickplan.game.config import GameConfig
-from kickplan.game.layouts import LAYOUT_KINDS, Layout, make_layout
+from kickplan.game.layouts import Layout, make_layout
 from sim_mujoco.render import select_gl_backend
 from sim_mujoco.validate.config import ValidateConfig
 
@@ -93,16 +99,7 @@ class KickPlanMujocoEnv(gym.Env):
         render_size: tuple[int, int] = (480, 320),
         **unknown: Any,
     ) -> None:
-        if unknown:
-            raise UnknownOption(type(self).__name__, sorted(unknown), _constructor_options())
-        if layout not in LAYOUT_KINDS:
-            raise EnvOptionError(
-                "layout", f"unknown layout {layout!r}; choose {', '.join(LAYOUT_KINDS)}"
-            )
-        if render_mode is not None and render_mode not in self.metadata["render_modes"]:
-            raise EnvOptionError(
-                "render_mode", f"unknown render mode {render_mode!r}; choose None or 'rgb_array'"
-            )
+        check_env_options(self, unknown, layout, render_mode)
         cfg = override(validate, ValidateConfig(), "validate")
         if cfg.runner != "physics":
             raise EnvOptionError("validate.runner", "the MuJoCo env runs physics only")
@@ -365,10 +362,3 @@ def _play_kick(g: Any, direction: float, length: float) -> tuple[str | None, str
     if r["ended_by"] == "time_cap":
         return "timeout", "time_cap", executed
     return None, "rest", executed
-
-
-def _constructor_options() -> list[str]:
-    import inspect
-
-    params = inspect.signature(KickPlanMujocoEnv.__init__).parameters
-    return [p for p in params if p not in ("self", "unknown")]

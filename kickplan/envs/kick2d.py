@@ -10,12 +10,18 @@ import numpy as np
 
 from kickplan.envs.actions import KickActions
 from kickplan.envs.episodes import EpisodeCursor, check_reset_options
-from kickplan.envs.errors import EnvOptionError, EpisodeOver, UnknownOption
+from kickplan.envs.errors import EnvOptionError, EpisodeOver
 from kickplan.envs.observation import ObservationLayout
-from kickplan.envs.options import RewardConfig, check_kick_lengths, override, with_ball_model
+from kickplan.envs.options import (
+    RewardConfig,
+    check_env_options,
+    check_kick_lengths,
+    override,
+    with_ball_model,
+)
 from kickplan.game.config import GameConfig
 from kickplan.game.evaluation import game_rng
-from kickplan.game.layouts import LAYOUT_KINDS, Layout, make_layout
+from kickplan.game.layouts import Layout, make_layout
 from kickplan.game.simulator import Game, KickOutcome
 
 __all__ = ["KickPlan2DEnv", "MAX_KICKS"]
@@ -107,16 +113,7 @@ class KickPlan2DEnv(gym.Env):
         pixels_per_m: float = 50.0,
         **unknown: Any,
     ) -> None:
-        if unknown:
-            raise UnknownOption(type(self).__name__, sorted(unknown), _constructor_options())
-        if layout not in LAYOUT_KINDS:
-            raise EnvOptionError(
-                "layout", f"unknown layout {layout!r}; choose {', '.join(LAYOUT_KINDS)}"
-            )
-        if render_mode is not None and render_mode not in self.metadata["render_modes"]:
-            raise EnvOptionError(
-                "render_mode", f"unknown render mode {render_mode!r}; choose None or 'rgb_array'"
-            )
+        check_env_options(self, unknown, layout, render_mode)
         self.layout_kind = layout
         self.kick_lengths = check_kick_lengths(kick_lengths)
         config = override(game, GameConfig(), "game")
@@ -267,10 +264,3 @@ class KickPlan2DEnv(gym.Env):
         info["event"] = event
         info["layout_index"] = self._index
         return info
-
-
-def _constructor_options() -> list[str]:
-    import inspect
-
-    params = inspect.signature(KickPlan2DEnv.__init__).parameters
-    return [p for p in params if p not in ("self", "unknown")]

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import inspect
 import math
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, fields, replace
@@ -10,9 +11,16 @@ from typing import Any
 
 from kickplan.ballmodel import BallModel, load_ball_model
 from kickplan.envs.errors import EnvOptionError, UnknownOption
+from kickplan.game.layouts import LAYOUT_KINDS
 from kickplan.params import PlannerParams
 
-__all__ = ["RewardConfig", "with_ball_model", "check_kick_lengths", "override"]
+__all__ = [
+    "RewardConfig",
+    "with_ball_model",
+    "check_kick_lengths",
+    "check_env_options",
+    "override",
+]
 
 #: Kick lengths the env accepts [m] (``kickplan evaluate``'s range).
 KICK_LENGTH_RANGE = (0.2, 9.0)
@@ -85,6 +93,25 @@ def with_ball_model(params: PlannerParams, ball_model: Any) -> PlannerParams:
         "ball_model",
         f"{ball_model!r} is neither 'constant', 'deceleration', a BallModel nor an existing file",
     )
+
+
+def check_env_options(
+    env: Any, unknown: Mapping[str, Any], layout: str, render_mode: str | None
+) -> None:
+    """The constructor checks both kick envs share: no unknown option (the valid
+    ones are read off ``type(env).__init__``), a known layout and render mode."""
+    if unknown:
+        params = inspect.signature(type(env).__init__).parameters
+        valid = [p for p in params if p not in ("self", "unknown")]
+        raise UnknownOption(type(env).__name__, sorted(unknown), valid)
+    if layout not in LAYOUT_KINDS:
+        raise EnvOptionError(
+            "layout", f"unknown layout {layout!r}; choose {', '.join(LAYOUT_KINDS)}"
+        )
+    if render_mode is not None and render_mode not in env.metadata["render_modes"]:
+        raise EnvOptionError(
+            "render_mode", f"unknown render mode {render_mode!r}; choose None or 'rgb_array'"
+        )
 
 
 def check_kick_lengths(kick_lengths: Any) -> tuple[float, ...]:
