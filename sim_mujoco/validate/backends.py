@@ -84,12 +84,18 @@ def _pool(workers: int, fresh: bool = False) -> cf.ProcessPoolExecutor:
 
 
 def execute_in_fresh_process(spec: GameSpec, config: ValidateConfig) -> GameOutput:
-    """Play one game in a new spawned process (what a Ray task runs for physics games)."""
+    """Play one game in a new spawned process, recording a death of that process.
+
+    What a Ray task runs for physics games, and how the pool replays the games
+    that were in flight when it broke.
+    """
     pool = _pool(1, fresh=True)
     try:
         return pool.submit(execute_game, spec, config).result()
     except cf.process.BrokenProcessPool as exc:
-        return error_output(spec, config, "worker_died", f"the game's process died: {exc}")
+        return error_output(spec, config, "worker_died", f"the worker process died: {exc}")
+    except Exception as exc:  # pickling trouble and the like: this game only
+        return error_output(spec, config, "worker_error", repr(exc))
     finally:
         pool.shutdown(wait=True)
 
@@ -116,16 +122,7 @@ def _run_pool(
         pool.shutdown(wait=True, cancel_futures=True)
     # Replay the games that were in flight (or queued) when the pool broke, one per pool.
     for spec in suspects:
-        single = _pool(1)
-        try:
-            out = single.submit(execute_game, spec, config).result()
-        except cf.process.BrokenProcessPool as exc:
-            out = error_output(spec, config, "worker_died", f"the worker process died: {exc}")
-        except Exception as exc:
-            out = error_output(spec, config, "worker_error", repr(exc))
-        finally:
-            single.shutdown(wait=True)
-        on_done(out)
+        on_done(execute_in_fresh_process(spec, config))
 
 
 def _run_ray(
