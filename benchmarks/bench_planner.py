@@ -212,8 +212,6 @@ def time_cli_batch(scen: list[dict], repeats: int = 5) -> dict:
                 [sys.executable, "-m", "kickplan", "plan", "--batch", str(path), "--json"]
             )
     out["start"] = best([sys.executable, "-c", "import kickplan.cli.main"])
-    # A process that can plan also imports numba (the issue's @njit(cache=True)).
-    out["start_numba"] = best([sys.executable, "-c", "import kickplan.cli.main, kickplan.planner"])
     api = []
     for _ in range(repeats):
         planner = Planner(kick_lengths=(4.0,))
@@ -331,12 +329,6 @@ def main() -> None:
         print(
             f"   API + start = {t['api'] + t['start']:.3f} s; batch / (API + start) = "
             f"{t['batch'] / (t['api'] + t['start']):.2f}"
-        )
-        start_numba = t["start_numba"]
-        print(
-            f'   `python -c "import kickplan.cli.main, kickplan.planner"` (numba imported): '
-            f"{start_numba:.3f} s; API + that start = {t['api'] + start_numba:.3f} s; "
-            f"batch / (API + that start) = {t['batch'] / (t['api'] + start_numba):.2f}"
         )
         per_line = (t["batch"] - t["batch_1"]) / max(n - 1, 1) * 1e3
         print(

@@ -45,11 +45,6 @@ Point = tuple[float, float]
 
 
 def _is_number(v: Any) -> bool:
-    # Exact float/int first: the common case, and cheap enough to keep input
-    # checks out of a plan's time (bool is its own type, so it is not let in).
-    t = type(v)
-    if t is float or t is int:
-        return True
     # numbers.Real covers numpy scalars too, so behaviour code may pass arrays.
     return isinstance(v, numbers.Real) and not isinstance(v, bool | np.bool_)
 
