@@ -179,16 +179,21 @@ def test_a_dying_worker_is_recorded(monkeypatch):
     assert outs["attack-003-k4-planning"].record["outcome"] != "error"
 
 
-def test_ray_backend_matches_local():
+def _play_on_local_ray(specs, config):
+    """The games on a Ray instance started (and shut down) for them."""
     ray = pytest.importorskip("ray", reason="ray is not installed (optional extra [ray])")
-    config = ValidateConfig(runner="synthetic")
-    specs = layout_games(["attack"], 2, [4.0], ["planning"], 3, 0.3)
-    local = _play_all(specs, config)
     try:
-        remote = _play_all(specs, config, backend="ray", workers=1)
+        return _play_all(specs, config, backend="ray", workers=1)
     finally:
         if ray.is_initialized():
             ray.shutdown()
+
+
+def test_ray_backend_matches_local():
+    config = ValidateConfig(runner="synthetic")
+    specs = layout_games(["attack"], 2, [4.0], ["planning"], 3, 0.3)
+    remote = _play_on_local_ray(specs, config)  # first: skips at once without ray
+    local = _play_all(specs, config)
     _same(local, remote)
 
 
@@ -233,7 +238,6 @@ def test_execute_game_records_a_game_that_cannot_start():
 def test_ray_backend_matches_local_under_physics(tmp_path):
     # A game played inside a Ray worker came out ~1e-12 m off; the task now
     # spawns the game's process, as the local pool does, and the records match.
-    ray = pytest.importorskip("ray", reason="ray is not installed (optional extra [ray])")
     scenario = tmp_path / "short.json"
     scenario.write_text(
         '{"ball": [0.0, 0.0], "teammates": [[-0.3, 0.0], [1.5, 1.0]],'
@@ -242,12 +246,8 @@ def test_ray_backend_matches_local_under_physics(tmp_path):
     )
     config = ValidateConfig(time_cap=8.0)
     specs = scenario_games([scenario], None, ["planning"], 0)
+    remote = _play_on_local_ray(specs, config)  # first: skips at once without ray
     local = _play_all(specs, config)
-    try:
-        remote = _play_all(specs, config, backend="ray", workers=1)
-    finally:
-        if ray.is_initialized():
-            ray.shutdown()
     (game,) = local.values()
     assert game.record["kicks"], "the game should have a kick to compare"
     _same(local, remote)
