@@ -60,7 +60,7 @@ def _merge_infos(parts: list[dict[str, Any]], sizes: list[int]) -> dict[str, Any
     """Join the chunks' vector infos: arrays end to end, a key absent from a chunk
     filled with zeros (objects: None) and masked out by its ``_key``."""
     out: dict[str, Any] = {}
-    keys = [k for k in dict.fromkeys(k for p in parts for k in p)]
+    keys = list(dict.fromkeys(k for p in parts for k in p))
     for key in keys:
         present = [p.get(key) for p in parts]
         if any(isinstance(v, dict) for v in present):
