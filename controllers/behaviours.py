@@ -167,7 +167,15 @@ class GoToPose(_WalkingBehaviour):
 
 
 class GoToBall(_WalkingBehaviour):
-    """Walk to ``stand_off`` [m] from the ball, facing it; keeps following a moving ball."""
+    """Walk to ``stand_off`` [m] from the ball, facing it; keeps following a moving ball.
+
+    Args:
+        retarget: while the robot walks, a ball that has moved more than this [m]
+            from where the robot last aimed moves the walk's target to the ball's
+            new place (the walk replans towards its current target every tick, so
+            this is smooth). The threshold keeps a rolling ball from resetting the
+            target every tick. ``None`` aims once, when the walk sets off.
+    """
 
     def __init__(
         self,
@@ -175,15 +183,46 @@ class GoToBall(_WalkingBehaviour):
         stand_off: float = 0.35,
         timeout: float = 40.0,
         fall: FallDetector | None = None,
+        retarget: float | None = 0.15,
     ) -> None:
         super().__init__(walk, fall)
+        if retarget is not None and not retarget > 0.0:
+            raise ValueError(f"retarget must be > 0 m or None, got {retarget!r}")
         self.stand_off = stand_off
         self.timeout = timeout
+        self.retarget = retarget
         self._t0 = 0.0
+        self._aimed_at: tuple[float, float] | None = None
 
     def reset(self, observation: Observation) -> None:
         self._reset_walk(observation)
         self._t0 = observation.time
+        self._aimed_at = None
+
+    def ball_moved(self, ball_in_field: tuple[float, float]) -> bool:
+        """Whether the ball is more than ``retarget`` [m] from where the robot last aimed.
+
+        A caller can use it to restart a robot that is ``done`` (it had reached the
+        ball) once the ball has gone: ``if b.status is Status.DONE and
+        b.ball_moved(ball): b.reset(observation)``.
+        """
+        last = self._aimed_at
+        if last is None or self.retarget is None:
+            return False
+        return math.hypot(ball_in_field[0] - last[0], ball_in_field[1] - last[1]) > self.retarget
+
+    def _follow(self, ball_in_field: tuple[float, float]) -> None:
+        """Aim the walk at the ball's new place once it has moved more than ``retarget``."""
+        if self._aimed_at is None:
+            self._aimed_at = ball_in_field
+            return
+        if not self.ball_moved(ball_in_field):
+            return
+        self._aimed_at = ball_in_field
+        if self.walk.walking:
+            target = self.target_for(self.walk.measured_pose(), ball_in_field)
+            self.walk.set_target(target)
+            self._sent = target
 
     def target_for(self, robot_pose: Pose2D, ball_in_field: tuple[float, float]) -> Pose2D:
         """Pose ``stand_off`` from the ball on the robot's side of it, facing the ball."""
@@ -199,6 +238,7 @@ class GoToBall(_WalkingBehaviour):
             return self._hold
         if (held := self._fallen_now(observation)) is not None:
             return held
+        self._follow(ball_in_field)
         if not self.walk.walking:
             self._send(self.target_for(self.walk.measured_pose(), ball_in_field))
         q = self.walk.step(observation)

@@ -175,6 +175,42 @@ def test_go_to_pose_and_go_to_ball() -> None:
     assert slow.status is Status.TIMED_OUT
 
 
+def test_go_to_ball_follows_a_ball_that_moves_while_it_walks() -> None:
+    walk = FakeWalk(ticks_to_arrive=10)
+    b = GoToBall(walk, stand_off=0.4)
+    b.reset(_obs(0.0))
+    b.step(_obs(0.0), (2.0, 0.0))
+    assert len(walk.targets) == 1 and walk.targets[0].x == pytest.approx(1.6)
+    b.step(_obs(0.1), (2.1, 0.0))  # 0.1 m: within the 0.15 m threshold, same target
+    assert len(walk.targets) == 1
+    b.step(_obs(0.2), (2.0, 1.0))  # the ball went 1 m sideways while the robot walked
+    assert len(walk.targets) == 2
+    bearing = math.atan2(1.0, 2.0)  # from the robot (still at the origin) to the ball
+    assert walk.targets[1].x == pytest.approx(2.0 - 0.4 * math.cos(bearing))
+    assert walk.targets[1].y == pytest.approx(1.0 - 0.4 * math.sin(bearing))
+    assert walk.targets[1].yaw == pytest.approx(bearing)
+    _run(b, (2.0, 1.0))
+    assert b.status is Status.DONE and walk.pose == walk.targets[1]
+    assert not b.ball_moved((2.1, 1.0)) and b.ball_moved((3.0, 1.0))
+
+
+def test_go_to_ball_without_retarget_walks_to_where_the_ball_was() -> None:
+    walk = FakeWalk(ticks_to_arrive=10)
+    b = GoToBall(walk, stand_off=0.4, retarget=None)
+    b.reset(_obs(0.0))
+    b.step(_obs(0.0), (2.0, 0.0))
+    _run(b, (2.0, 1.0))
+    assert b.status is Status.DONE and len(walk.targets) == 1
+    assert walk.pose.x == pytest.approx(1.6) and walk.pose.y == pytest.approx(0.0)
+    assert not b.ball_moved((5.0, 1.0))
+
+
+@pytest.mark.parametrize("retarget", [0.0, -0.1, float("nan")])
+def test_go_to_ball_rejects_a_threshold_that_is_not_positive(retarget: float) -> None:
+    with pytest.raises(ValueError, match="retarget must be > 0 m or None"):
+        GoToBall(FakeWalk(), retarget=retarget)
+
+
 class CountingWalk(FakeWalk):
     """A FakeWalk that counts how often it is stepped."""
 

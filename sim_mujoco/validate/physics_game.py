@@ -173,10 +173,9 @@ class _Game:
                 keeper.reset(self.observe(w, n))
                 self.behaviour[n], self.mode[n] = keeper, "keeper"
             else:
-                chaser = GoToBall(walk=self.walks[n], timeout=1e9)
+                chaser = GoToBall(walk=self.walks[n], timeout=1e9, retarget=CHASE_RETARGET)
                 chaser.reset(self.observe(w, n))
                 self.behaviour[n], self.mode[n] = chaser, "chase"
-        self._chase_ball: dict[str, tuple[float, float]] = {n: self.ball() for n in self.theirs}
         for n in self.ours:
             hold = self._goto[n]
             s = w.robot_state(n)
@@ -238,8 +237,8 @@ class _Game:
             obs = self.observe(w, n)
             mode = self.mode[n]
             if mode in ("chase", "keeper"):
-                if mode == "chase":
-                    self._follow_ball(n, b, obs, ball)
+                if mode == "chase" and b.status.value == "done" and b.ball_moved(ball):
+                    b.reset(obs)  # it had reached the ball, which has gone since: chase again
                 q = b.step(obs, ball)
             elif mode == "kick":
                 q = b.step(obs, ball if b.phase == "approach" else None)
@@ -272,24 +271,6 @@ class _Game:
         limit = self.config.wall_limit
         if limit is not None and time.perf_counter() - self.t_wall0 > limit:
             raise WallLimit(f"game ran past the wall-clock limit of {limit:g} s")
-
-    def _follow_ball(self, name: str, chaser, obs, ball: tuple[float, float]) -> None:
-        """Keep a chaser going to where the ball is now.
-
-        ``GoToBall`` picks its target only while its walk stands still, so a
-        chaser that set off towards a ball that was kicked meanwhile walks on to
-        the ball's old spot (and into whoever stands there). Its walk replans
-        every step towards its current target, so moving that target is smooth.
-        """
-        last = self._chase_ball[name]
-        if math.hypot(ball[0] - last[0], ball[1] - last[1]) <= CHASE_RETARGET:
-            return
-        self._chase_ball[name] = ball
-        if chaser.status.value == "done":
-            chaser.reset(obs)  # it had arrived: chase again
-        elif chaser.status.value == "running" and self.walks[name].walking:
-            walk = self.walks[name]
-            walk.set_target(chaser.target_for(walk.measured_pose(), ball))
 
     # ---------------------------------------------------------------- decisions
     def decide(self) -> _Decision | None:
