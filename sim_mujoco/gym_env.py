@@ -15,7 +15,7 @@ Differences from the 2D env, all from physics:
 * positions are measured (ball centre, robot trunks), clipped to the field and
   its border strip; a robot that fell is masked out of the observation;
 * the kick length is what the kick table can do: a length outside its range
-  (0.61–2.41 m for the shipped table) is kicked at the nearest it reaches
+  (0.80–2.73 m for the shipped table) is kicked at the nearest it reaches
   (``info["kick_length_note"]`` says so); the default kick length is 2 m;
 * extra ends: ``fall`` (our kicker or all our robots fell) and ``error`` (the
   kick missed the ball three times, a controller timed out, or MuJoCo became
@@ -286,9 +286,9 @@ class KickPlanMujocoEnv(gym.Env):
 
 
 def _new_game(layout: Layout, index: int, kick_lengths: tuple[float, ...], cfg: ValidateConfig):
-    """The physics game of ``layout`` (a ``physics_game._Game``, staged and settled)."""
+    """The physics game of ``layout`` (a ``PhysicsGame``, staged and settled)."""
     from sim_mujoco.validate.games import GameSpec
-    from sim_mujoco.validate.physics_game import _Game
+    from sim_mujoco.validate.physics_game import PhysicsGame
 
     scenario = layout.to_scenario(kick_lengths, cfg.params).to_dict()
     spec = GameSpec(
@@ -301,17 +301,19 @@ def _new_game(layout: Layout, index: int, kick_lengths: tuple[float, ...], cfg: 
         seed=index,
         origin="kickplan/KickPlanMujoco-v0",
     )
-    return _Game(spec, cfg)
+    return PhysicsGame(spec, cfg)
 
 
 def _play_kick(g: Any, direction: float, length: float) -> tuple[str | None, str, float]:
-    """One kick of ``physics_game._Game`` ``g`` along ``direction`` [rad], ``length`` [m].
+    """One kick of the ``PhysicsGame`` ``g`` along ``direction`` [rad], ``length`` [m].
 
-    As one turn of ``_Game.run``'s loop with the decision taken from the action:
-    returns ``(outcome or None, cause, executed length)``; outcome None means the
-    game goes on (cause ``rest``, or ``miss`` when the foot never touched the ball).
+    The decision is the action's instead of the strategy's (our robot closest to
+    the ball kicks, the length clipped to the kick table); the rest is
+    :meth:`PhysicsGame.play_turn`. Returns ``(outcome or None, cause, executed
+    length)``; outcome None means the game goes on (cause ``rest``, ``touch`` when
+    a team-mate stopped the ball, ``miss`` when the foot never touched it).
     """
-    from sim_mujoco.validate.physics_game import _ball_outcome, _Decision
+    from sim_mujoco.validate.physics_game import KickDecision
 
     mates = g.active(g.ours)
     if not mates:
@@ -327,7 +329,7 @@ def _play_kick(g: Any, direction: float, length: float) -> tuple[str | None, str
     if end[0] > hx and c > 0:
         travelled = min((hx - ball[0]) / c, executed)
     model = g.config.params.ball_model
-    dec = _Decision(
+    dec = KickDecision(
         kicker=mates[i],
         direction=float(direction),
         length=float(executed),
@@ -337,28 +339,5 @@ def _play_kick(g: Any, direction: float, length: float) -> tuple[str | None, str
         plan=None,
         next_spots=[(end[0], end[1], math.atan2(-end[1], hx - end[0]))],
     )
-    g.assign(dec)
-    a = g.approach(dec.kicker)
-    event = a["event"]
-    if event == "interception":
-        return "interception", a["cause"], executed
-    if event == "fall":
-        return "fall", f"{a['robot']} fell", executed
-    if event == "time_cap":
-        return "timeout", "time_cap", executed
-    if event == "ball":
-        outcome, cause = _ball_outcome(a["status"])
-        return outcome, g._out_cause() if cause == "out" else cause, executed
-    if event == "miss":
-        return None, "miss", executed
-    r = g.roll(dec.kicker, a["time"], a["ball"])
-    if r["toucher"] is not None and r["toucher"].startswith("theirs"):
-        return "interception", "touch", executed
-    if r["ended_by"] == "goal":
-        return "goal", "goal", executed
-    if r["ended_by"] in ("out", "own_goal"):
-        cause = g._out_cause() if r["ended_by"] == "out" else "own_goal"
-        return "out", cause, executed
-    if r["ended_by"] == "time_cap":
-        return "timeout", "time_cap", executed
-    return None, "rest", executed
+    turn = g.play_turn(dec)
+    return turn.outcome, turn.cause, executed

@@ -45,7 +45,16 @@ from sim_mujoco.validate.games import GameSpec
 if TYPE_CHECKING:
     from sim_mujoco.validate.video import GameVideo
 
-__all__ = ["play", "usable_kick_length", "PHYSICS_REACH", "ControllerTimeout", "WallLimit"]
+__all__ = [
+    "play",
+    "PhysicsGame",
+    "KickDecision",
+    "KickTurn",
+    "usable_kick_length",
+    "PHYSICS_REACH",
+    "ControllerTimeout",
+    "WallLimit",
+]
 
 #: A robot "has" the ball in physics when its trunk is within this distance of the
 #: ball's centre [m]: the stand-off from which the kid-size robot kicks (its kick
@@ -89,19 +98,64 @@ def usable_kick_length(
     return requested, None
 
 
-@dataclass
-class _Decision:
+@dataclass(frozen=True)
+class KickDecision:
+    """One kick to play: who kicks, where to, and what the 2D model expects of it.
+
+    Attributes:
+        kicker: the robot that kicks (``ours_<i>``).
+        direction: kick direction in the field frame [rad].
+        length: planned edge length ℓ [m] (the kick table's strength is looked up for it).
+        travelled: how far the ball travels along the edge before it ends [m]
+            (less than ``length`` for a shot that crosses the goal line).
+        planned_time: the ball model's time for ``travelled`` [s].
+        planned_approach: the planner's approach time of the kicker [s].
+        plan: the plan (``Plan.to_dict()``) when the ``planning`` strategy decided, else None.
+        next_spots: where free team-mates wait for the next kicks: (x [m], y [m], heading [rad]).
+    """
+
     kicker: str
     direction: float
-    length: float  # planned edge length ℓ [m]
+    length: float
     travelled: float
     planned_time: float
     planned_approach: float
     plan: dict[str, Any] | None
-    next_spots: list[tuple[float, float, float]] = field(default_factory=list)  # x, y, heading
+    next_spots: list[tuple[float, float, float]] = field(default_factory=list)
 
 
-class _Game:
+@dataclass(frozen=True)
+class KickTurn:
+    """What one kick did under physics (:meth:`PhysicsGame.play_turn`).
+
+    Attributes:
+        approach: the approach's end (``event``: ``contact``, ``miss``,
+            ``interception``, ``fall``, ``ball``, ``time_cap``; with ``time`` [s] and
+            the event's details).
+        roll: the roll after the foot's contact (``ended_by``, ``toucher``,
+            ``trajectory``, ``time``), or None when the approach ended the turn.
+        robots_at_contact: positions [m] of the robots still up at the contact, or None.
+        outcome: how the game ends with this kick (``goal``, ``interception``,
+            ``fall``, ``out``, ``timeout``), or None when it goes on.
+        cause: the outcome's cause; when the game goes on, ``rest``, ``touch`` (a
+            team-mate stopped the ball) or ``miss`` (the foot never touched the ball).
+    """
+
+    approach: dict[str, Any]
+    roll: dict[str, Any] | None
+    robots_at_contact: dict[str, list[float]] | None
+    outcome: str | None
+    cause: str
+
+
+class PhysicsGame:
+    """One game staged in MuJoCo (settled, ball at rest), played kick by kick.
+
+    :meth:`run` plays it to its end with the spec's strategy; :meth:`decide` and
+    :meth:`play_turn` are one turn of that loop, for callers that take the
+    decisions themselves (``KickPlanMujoco-v0``).
+    """
+
     def __init__(self, spec: GameSpec, config: ValidateConfig) -> None:
         from controllers import KickTable
         from controllers.behaviours import (
@@ -273,7 +327,7 @@ class _Game:
             raise WallLimit(f"game ran past the wall-clock limit of {limit:g} s")
 
     # ---------------------------------------------------------------- decisions
-    def decide(self) -> _Decision | None:
+    def decide(self) -> KickDecision | None:
         ball = self.ball()
         mates = self.active(self.ours)
         opps = self.active(self.theirs)
@@ -289,7 +343,7 @@ class _Game:
             spots = []
             for k in plan.kicks[1:]:
                 spots.append((k.from_xy[0], k.from_xy[1], k.direction_rad))
-            return _Decision(
+            return KickDecision(
                 kicker=kicker,
                 direction=k0.direction_rad,
                 length=k0.length,
@@ -324,7 +378,7 @@ class _Game:
         hx = self.field.half_length
         if end[0] > hx and math.cos(direction) > 0:
             travelled = (hx - ball[0]) / math.cos(direction)
-        return _Decision(
+        return KickDecision(
             kicker=mates[i],
             direction=float(direction),
             length=float(length),
@@ -343,7 +397,7 @@ class _Game:
         y = min(max(end[1], -f.half_width), f.half_width)
         return (x, y, math.atan2(-y, f.half_length - x))
 
-    def assign(self, dec: _Decision) -> None:
+    def assign(self, dec: KickDecision) -> None:
         """Behaviours for this kick: the kicker kicks, team-mates go where the next kicks start."""
         w = self.world
         ball = self.ball()
@@ -471,6 +525,46 @@ class _Game:
         traj = Trajectory(np.array(ts), np.array(xs), np.array(ys))
         return {"ended_by": ended, "toucher": toucher, "trajectory": traj, "time": w.time}
 
+    def play_turn(self, dec: KickDecision) -> KickTurn:
+        """Play ``dec``: assign the behaviours, approach and kick, roll the ball.
+
+        Raises:
+            ControllerTimeout: the kicker's approach-and-kick timed out.
+            WallLimit: the game ran past the run's wall-clock limit.
+        """
+        self.assign(dec)
+        a = self.approach(dec.kicker)
+        event = a["event"]
+        if event == "interception":
+            return KickTurn(a, None, None, "interception", a["cause"])
+        if event == "fall":
+            return KickTurn(a, None, None, "fall", f"{a['robot']} fell")
+        if event == "time_cap":
+            return KickTurn(a, None, None, "timeout", "time_cap")
+        if event == "ball":
+            ended, why = _ball_outcome(a["status"])
+            return KickTurn(a, None, None, ended, self._out_cause() if why == "out" else why)
+        if event == "miss":
+            return KickTurn(a, None, None, None, "miss")
+        at_contact = self.positions()
+        r = self.roll(dec.kicker, a["time"], a["ball"])
+        outcome: str | None = None
+        cause = "rest"
+        if r["toucher"] is not None:
+            if r["toucher"].startswith("theirs"):
+                outcome, cause = "interception", "touch"
+            else:
+                cause = "touch"
+        elif r["ended_by"] == "goal":
+            outcome, cause = "goal", "goal"
+        elif r["ended_by"] == "out":
+            outcome, cause = "out", self._out_cause()
+        elif r["ended_by"] == "own_goal":
+            outcome, cause = "out", "own_goal"
+        elif r["ended_by"] == "time_cap":
+            outcome, cause = "timeout", "time_cap"
+        return KickTurn(a, r, at_contact, outcome, cause)
+
     # ---------------------------------------------------------------- the game
     def run(self) -> GameOutput:
         cfg = self.config
@@ -491,8 +585,8 @@ class _Game:
                     outcome, cause = "no_path", "no_path"
                     break
                 ball0 = self.ball()
-                self.assign(dec)
-                a = self.approach(dec.kicker)
+                turn = self.play_turn(dec)
+                a = turn.approach
                 if kicks and kicks[-1]["first_reacher"] is None:
                     prev = kicks[-1]
                     if a["event"] == "interception":
@@ -503,20 +597,13 @@ class _Game:
                         prev["first_reacher"] = self._reacher(
                             dec.kicker, a["time"] - prev["roll_end"]
                         )
-                if a["event"] == "interception":
-                    outcome, cause = "interception", a["cause"]
+                r = turn.roll
+                if r is None and turn.cause != "miss":
+                    outcome, cause = turn.outcome, turn.cause
                     break
-                if a["event"] == "fall":
-                    outcome, cause = "fall", f"{a['robot']} fell"
-                    break
-                if a["event"] == "time_cap":
-                    outcome, cause = "timeout", "time_cap"
-                    break
-                if a["event"] == "ball":
-                    outcome, cause = _ball_outcome(a["status"])
-                    break
+                # (The kicker's side and aim, read here, were fixed when the turn began.)
                 kick = self._kick_record(dec, ball0, t_decide)
-                if a["event"] == "miss":
+                if r is None:
                     # The kick ended without the foot touching the ball: re-plan and try again.
                     kick.update({"trajectory": None, "ended_by": "miss", "rest": list(self.ball())})
                     kick["first_reacher"] = {
@@ -534,8 +621,7 @@ class _Game:
                 kick["contact_time"] = contact
                 kick["approach_s"] = contact - t_decide
                 kick["from"] = list(a["ball"])
-                kick["robots_at_contact"] = self.positions()
-                r = self.roll(dec.kicker, contact, a["ball"])
+                kick["robots_at_contact"] = turn.robots_at_contact
                 trajectories[len(kicks)] = r["trajectory"]
                 kick["rest"] = list(self.ball())
                 kick["ended_by"] = r["ended_by"]
@@ -546,8 +632,6 @@ class _Game:
                 kicks.append(kick)
                 if r["toucher"] is not None:
                     kick["first_reacher"] = self._reacher(r["toucher"], r["time"] - contact)
-                    if r["toucher"].startswith("theirs"):
-                        outcome, cause = "interception", "touch"
                 elif r["ended_by"] == "goal":
                     kick["first_reacher"] = {
                         "event": "goal",
@@ -555,7 +639,6 @@ class _Game:
                         "team": None,
                         "time": kick["roll_s"],
                     }
-                    outcome, cause = "goal", "goal"
                 elif r["ended_by"] in ("out", "own_goal"):
                     kick["first_reacher"] = {
                         "event": "none",
@@ -563,13 +646,9 @@ class _Game:
                         "team": None,
                         "time": None,
                     }
-                    outcome, cause = "out", r["ended_by"]
-                elif r["ended_by"] == "time_cap":
-                    outcome, cause = "timeout", "time_cap"
+                outcome, cause = turn.outcome, turn.cause
         finally:
             video, ext = self.finish_video()
-        if outcome == "out" and cause == "out":
-            cause = self._out_cause()
         w = self.world
         total = w.time
         record = {
@@ -616,7 +695,7 @@ class _Game:
         return "touch_line" if abs(y) > self.field.half_width else "goal_line"
 
     def _kick_record(
-        self, dec: _Decision, ball0: tuple[float, float], t_decide: float
+        self, dec: KickDecision, ball0: tuple[float, float], t_decide: float
     ) -> dict[str, Any]:
         p = self.table.plan(min(max(dec.length, self.table.shortest), self.table.longest))
         b = self._kickers[dec.kicker]
@@ -653,5 +732,4 @@ def _ball_outcome(status: str) -> tuple[str, str]:
 
 def play(spec: GameSpec, config: ValidateConfig) -> GameOutput:
     """Play ``spec`` under MuJoCo physics (see the module docstring)."""
-    game = _Game(spec, config)
-    return game.run()
+    return PhysicsGame(spec, config).run()
