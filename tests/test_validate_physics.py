@@ -46,3 +46,33 @@ def test_one_kick_scores_under_physics(tmp_path, capsys):
     assert summary["setups"][0]["success_rate"] == 1.0
     report = (out / "report.md").read_text()
     assert "SYNTHETIC" not in report and "| goal |" in report
+
+
+def test_a_game_played_kick_by_kick_scores_with_play_turn():
+    from sim_mujoco.validate.config import ValidateConfig
+    from sim_mujoco.validate.games import GameSpec
+    from sim_mujoco.validate.physics_game import KickTurn, PhysicsGame
+
+    spec = GameSpec(
+        game_id="play-turn",
+        source="scenario",
+        index=0,
+        kick_length=2.0,
+        strategy="planning",
+        scenario=ONE_KICK_GOAL,
+        seed=1,
+        origin="test",
+    )
+    game = PhysicsGame(spec, ValidateConfig(time_cap=30.0))
+    dec = game.decide()
+    assert dec is not None and dec.kicker == "ours_0" and abs(dec.direction) < 0.1
+    turn = game.play_turn(dec)
+    assert isinstance(turn, KickTurn)
+    assert turn.approach["event"] == "contact" and turn.roll is not None
+    assert (turn.outcome, turn.cause) == ("goal", "goal"), turn.approach
+    assert turn.roll["ended_by"] == "goal" and turn.roll["toucher"] is None
+    assert set(turn.robots_at_contact or {}) == {"ours_0", "theirs_0"}
+    traj = turn.roll["trajectory"]
+    # The roll starts where the ball lay at the contact, and ends in the goal.
+    assert (traj.x[0], traj.y[0]) == turn.approach["ball"] and traj.x[-1] > 4.5
+    assert game.world.ball_status() == "goal_opponent"
