@@ -194,9 +194,7 @@ class KickPlanMujocoEnv(gym.Env):
             truncated = True
         self._over = terminated or truncated
         event = outcome or "rest"
-        r = self.reward_config
-        dt = g.world.time - t0
-        reward = r.outcome_reward(event) - r.time_cost_per_s * dt - r.kick_cost
+        reward = self.reward_config.kick_reward(event, g.world.time - t0)
         info = self._step_info(event)
         info["kick_length"] = executed  # within the kick table's range
         if error is not None:

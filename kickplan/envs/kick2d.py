@@ -185,8 +185,7 @@ class KickPlan2DEnv(gym.Env):
         terminated = kick.event in ("goal", "interception", "out")
         truncated = kick.event == "timeout" or (not terminated and game.kicks >= MAX_KICKS)
         self._over = terminated or truncated
-        r = self.reward_config
-        reward = r.outcome_reward(kick.event) - r.time_cost_per_s * (game.time - t0) - r.kick_cost
+        reward = self.reward_config.kick_reward(kick.event, game.time - t0)
         info = self._step_info(kick.event)
         return self._observation(), float(reward), terminated, truncated, info
 

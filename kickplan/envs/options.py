@@ -73,6 +73,10 @@ class RewardConfig:
             "timeout": self.timeout,
         }.get(event, self.out)
 
+    def kick_reward(self, event: str, seconds: float) -> float:
+        """The step's reward for a kick that ended with ``event`` and took ``seconds`` [s]."""
+        return self.outcome_reward(event) - self.time_cost_per_s * seconds - self.kick_cost
+
 
 def with_ball_model(params: PlannerParams, ball_model: Any) -> PlannerParams:
     """``params`` with ``ball_model``: None (keep), ``"constant"``, ``"deceleration"``,
