@@ -146,6 +146,7 @@ class KickPlanMujocoEnv(gym.Env):
         while True:
             k = self._cursor.take()
             layout = custom if custom is not None else self._make_layout(k)
+            self.layout.check_fits(len(layout.teammates), len(layout.opponents))
             try:
                 self._game = _new_game(layout, k, self.kick_lengths, self.validate_config)
                 break

@@ -50,6 +50,10 @@ def test_bad_input_without_physics():
         KickPlanMujocoEnv(layout="corner")
     with pytest.raises(EpisodeOver, match="call reset"):
         KickPlanMujocoEnv().step(np.array([0.0]))
+    # Checked before the scene is staged: five of our robots in three slots.
+    crowd = Layout("custom", 0, (0.0, 0.0), ((-1.0, 0.0),) * 5, (), None, (0.0,) * 5, ())
+    with pytest.raises(EnvOptionError, match="5 team-mates and 0 opponents do not fit"):
+        KickPlanMujocoEnv().reset(seed=0, options={"layout": crowd})
 
 
 @pytest.mark.physics

@@ -156,7 +156,7 @@ class KickPlan2DEnv(gym.Env):
             else:
                 layout = self._make_layout(k)
                 rng = game_rng(self._cursor.seed, self.layout_kind, k)
-            self._check_fits(layout)
+            self.layout.check_fits(len(layout.teammates), len(layout.opponents))
             game = Game(self.config, layout, rng)
             if not game.done:
                 break
@@ -226,16 +226,6 @@ class KickPlan2DEnv(gym.Env):
         return make_layout(
             self.layout_kind, index, seed, self.ball_offset, c.field, c.goalkeeper_depth
         )
-
-    def _check_fits(self, layout: Layout) -> None:
-        n, m = len(layout.teammates), len(layout.opponents)
-        if n > self.layout.teammate_slots or m > self.layout.opponent_slots:
-            raise EnvOptionError(
-                "layout",
-                f"{n} team-mates and {m} opponents do not fit the observation's "
-                f"{self.layout.teammate_slots} and {self.layout.opponent_slots} slots "
-                "(raise teammate_slots / opponent_slots)",
-            )
 
     def _observation(self) -> np.ndarray:
         g = self._game

@@ -103,6 +103,17 @@ class ObservationLayout:
     def size(self) -> int:
         return self.kicks + 1
 
+    def check_fits(self, teammates: int, opponents: int) -> None:
+        """Raise :class:`EnvOptionError` (option ``layout``) unless a layout with this
+        many robots fits the slots."""
+        if teammates > self.teammate_slots or opponents > self.opponent_slots:
+            raise EnvOptionError(
+                "layout",
+                f"{teammates} team-mates and {opponents} opponents do not fit the "
+                f"observation's {self.teammate_slots} and {self.opponent_slots} slots "
+                "(raise teammate_slots / opponent_slots)",
+            )
+
     def space(self, field: Field, time_cap: float, max_kicks: int) -> spaces.Box:
         """The observation space: positions within the field and its border strip [m]."""
         hx = field.half_length + field.border_strip
