@@ -20,7 +20,7 @@ from kickplan.timing import Trajectory
 from sim_mujoco.validate.config import ValidateConfig
 from sim_mujoco.validate.games import GameSpec
 
-__all__ = ["GameOutput", "execute_game", "error_output", "RUNNER_MODULES"]
+__all__ = ["GameOutput", "execute_game", "error_output", "first_reacher", "RUNNER_MODULES"]
 
 #: Runner name -> module with ``play(spec, config) -> GameOutput``.
 RUNNER_MODULES = {
@@ -45,6 +45,19 @@ class GameOutput:
     trajectories: dict[int, Trajectory] = field(default_factory=dict)
     video: bytes | None = None
     video_ext: str = "mp4"
+
+
+def first_reacher(
+    event: str, robot: str | None = None, seconds: float | None = None
+) -> dict[str, Any]:
+    """A kick's ``first_reacher`` record, as both runners write it.
+
+    ``event`` is ``reach`` (``robot`` got to the ball first), ``goal`` or ``none``
+    (the ball went out, or the foot missed it); ``seconds`` [s] from the end of the
+    kick's roll (or its contact) to that event, None when nobody reached it.
+    """
+    team = None if robot is None else ("ours" if robot.startswith("ours") else "theirs")
+    return {"event": event, "robot": robot, "team": team, "time": seconds}
 
 
 def _base_record(spec: GameSpec, config: ValidateConfig) -> dict[str, Any]:

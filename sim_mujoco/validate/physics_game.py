@@ -39,7 +39,7 @@ from kickplan.errors import KickplanError
 from kickplan.planner import Planner
 from kickplan.timing import Trajectory
 from sim_mujoco.validate.config import ValidateConfig
-from sim_mujoco.validate.execute import GameOutput
+from sim_mujoco.validate.execute import GameOutput, first_reacher
 from sim_mujoco.validate.games import GameSpec
 
 if TYPE_CHECKING:
@@ -590,12 +590,12 @@ class PhysicsGame:
                 if kicks and kicks[-1]["first_reacher"] is None:
                     prev = kicks[-1]
                     if a["event"] == "interception":
-                        prev["first_reacher"] = self._reacher(
-                            a["robot"], a["time"] - prev["roll_end"]
+                        prev["first_reacher"] = first_reacher(
+                            "reach", a["robot"], a["time"] - prev["roll_end"]
                         )
                     elif a["event"] == "contact":
-                        prev["first_reacher"] = self._reacher(
-                            dec.kicker, a["time"] - prev["roll_end"]
+                        prev["first_reacher"] = first_reacher(
+                            "reach", dec.kicker, a["time"] - prev["roll_end"]
                         )
                 r = turn.roll
                 if r is None and turn.cause != "miss":
@@ -606,12 +606,7 @@ class PhysicsGame:
                 if r is None:
                     # The kick ended without the foot touching the ball: re-plan and try again.
                     kick.update({"trajectory": None, "ended_by": "miss", "rest": list(self.ball())})
-                    kick["first_reacher"] = {
-                        "event": "none",
-                        "robot": None,
-                        "team": None,
-                        "time": None,
-                    }
+                    kick["first_reacher"] = first_reacher("none")
                     kicks.append(kick)
                     misses += 1
                     if misses >= 3:
@@ -631,21 +626,13 @@ class PhysicsGame:
                 kick["first_reacher"] = None
                 kicks.append(kick)
                 if r["toucher"] is not None:
-                    kick["first_reacher"] = self._reacher(r["toucher"], r["time"] - contact)
+                    kick["first_reacher"] = first_reacher(
+                        "reach", r["toucher"], r["time"] - contact
+                    )
                 elif r["ended_by"] == "goal":
-                    kick["first_reacher"] = {
-                        "event": "goal",
-                        "robot": None,
-                        "team": None,
-                        "time": kick["roll_s"],
-                    }
+                    kick["first_reacher"] = first_reacher("goal", seconds=kick["roll_s"])
                 elif r["ended_by"] in ("out", "own_goal"):
-                    kick["first_reacher"] = {
-                        "event": "none",
-                        "robot": None,
-                        "team": None,
-                        "time": None,
-                    }
+                    kick["first_reacher"] = first_reacher("none")
                 outcome, cause = turn.outcome, turn.cause
         finally:
             video, ext = self.finish_video()
@@ -681,14 +668,6 @@ class PhysicsGame:
             },
         }
         return GameOutput(record, trajectories, video, ext)
-
-    def _reacher(self, name: str, t: float) -> dict[str, Any]:
-        return {
-            "event": "reach",
-            "robot": name,
-            "team": "ours" if name.startswith("ours") else "theirs",
-            "time": t,
-        }
 
     def _out_cause(self) -> str:
         x, y = self.ball()

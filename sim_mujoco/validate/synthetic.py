@@ -20,7 +20,7 @@ from kickplan.params import PlannerParams
 from kickplan.planner import Planner
 from kickplan.timing import Trajectory
 from sim_mujoco.validate.config import ValidateConfig
-from sim_mujoco.validate.execute import GameOutput
+from sim_mujoco.validate.execute import GameOutput, first_reacher
 from sim_mujoco.validate.games import GameSpec
 from sim_mujoco.validate.twod import layout_of, policy_for
 
@@ -85,16 +85,13 @@ def play(spec: GameSpec, config: ValidateConfig) -> GameOutput:
             math.hypot(st.teammates[kicker][0] - st.ball[0], st.teammates[kicker][1] - st.ball[1])
             / config.params.robot_speed
         )
-        reacher: dict[str, Any]
+        seconds = out.time_end - out.time_start
         if out.event == "interception" and out.interceptor is not None:
-            reacher = {"event": "reach", "robot": theirs[out.interceptor], "team": "theirs"}
+            reacher = first_reacher("reach", theirs[out.interceptor], seconds)
         elif out.event == "rest":
-            reacher = {"event": "reach", "robot": ours[game.kicker], "team": "ours"}
-        elif out.event == "goal":
-            reacher = {"event": "goal", "robot": None, "team": None}
+            reacher = first_reacher("reach", ours[game.kicker], seconds)
         else:
-            reacher = {"event": "none", "robot": None, "team": None}
-        reacher["time"] = out.time_end - out.time_start
+            reacher = first_reacher("goal" if out.event == "goal" else "none", seconds=seconds)
         kicks.append(
             {
                 "kicker": ours[kicker],
