@@ -383,6 +383,12 @@ class ApproachAndKick(_WalkingBehaviour):
         self.phase = "approach"
         self._phase_t0 = observation.time
 
+    @property
+    def aim_rad(self) -> float:
+        """Direction [rad] the kick is aimed along: the requested one less the kick
+        table's mean direction error for the kicking foot."""
+        return self._aim
+
     def kick_pose(self) -> Pose2D:
         """Feet-centre pose [m, rad] the approach walks to."""
         return self.kick.kick_pose(self._ball, self._aim, self.side)

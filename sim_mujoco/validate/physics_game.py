@@ -694,7 +694,7 @@ class PhysicsGame:
             "planned_approach_s": dec.planned_approach,
             "strength": p.strength,
             "side": b.side,
-            "aim_rad": b._aim,
+            "aim_rad": b.aim_rad,
             "goalkeeper": self.goalkeeper,
             "goalkeeper_line_x": self.field.half_length - GOALKEEPER_DEPTH,
             "plan": dec.plan,
