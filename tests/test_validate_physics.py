@@ -48,21 +48,13 @@ def test_one_kick_scores_under_physics(tmp_path, capsys):
     assert "SYNTHETIC" not in report and "| goal |" in report
 
 
-def test_a_game_played_kick_by_kick_scores_with_play_turn():
-    from sim_mujoco.validate.config import ValidateConfig
-    from sim_mujoco.validate.games import GameSpec
+def test_a_game_played_kick_by_kick_scores_with_play_turn(tmp_path):
+    from sim_mujoco.validate import ValidateConfig, scenario_games
     from sim_mujoco.validate.physics_game import KickTurn, PhysicsGame
 
-    spec = GameSpec(
-        game_id="play-turn",
-        source="scenario",
-        index=0,
-        kick_length=2.0,
-        strategy="planning",
-        scenario=ONE_KICK_GOAL,
-        seed=1,
-        origin="test",
-    )
+    scen = tmp_path / "one_kick_goal.json"
+    scen.write_text(json.dumps(ONE_KICK_GOAL))
+    (spec,) = scenario_games([scen], None, ["planning"], seed=1)
     game = PhysicsGame(spec, ValidateConfig(time_cap=30.0))
     dec = game.decide()
     assert dec is not None and dec.kicker == "ours_0" and abs(dec.direction) < 0.1
