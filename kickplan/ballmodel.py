@@ -23,9 +23,8 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from numba import njit
-
 from kickplan.errors import BallModelError
+from kickplan.jit import kernel
 
 __all__ = [
     "BallModel",
@@ -51,7 +50,7 @@ _KIND_NAMES = {
 }
 
 
-@njit(cache=True)
+@kernel()
 def rest_distance(kind: int, speed: float, decel: float, drag: float, v0: float) -> float:
     """Distance [m] at which a ball launched at ``v0`` [m/s] stops (inf for constant speed)."""
     if kind == MODEL_CONSTANT:
@@ -61,7 +60,7 @@ def rest_distance(kind: int, speed: float, decel: float, drag: float, v0: float)
     return v0 / drag - decel / (drag * drag) * math.log1p(drag * v0 / decel)
 
 
-@njit(cache=True)
+@kernel()
 def launch_speed(kind: int, speed: float, decel: float, drag: float, length: float) -> float:
     """Launch speed [m/s] that brings the ball to rest after ``length`` [m] (the model's v0)."""
     if kind == MODEL_CONSTANT:
@@ -92,7 +91,7 @@ def launch_speed(kind: int, speed: float, decel: float, drag: float, length: flo
     return v
 
 
-@njit(cache=True)
+@kernel()
 def distance_at(kind: int, speed: float, decel: float, drag: float, v0: float, t: float) -> float:
     """Distance [m] covered ``t`` [s] after launch at ``v0`` [m/s]; zero speed once stopped."""
     if kind == MODEL_CONSTANT:
@@ -106,7 +105,7 @@ def distance_at(kind: int, speed: float, decel: float, drag: float, v0: float, t
     return (v0 + decel / drag) * (-math.expm1(-drag * tt)) / drag - decel * tt / drag
 
 
-@njit(cache=True)
+@kernel()
 def speed_at(kind: int, speed: float, decel: float, drag: float, v0: float, t: float) -> float:
     """Ball speed [m/s] ``t`` [s] after a launch at ``v0``."""
     if kind == MODEL_CONSTANT:
@@ -116,7 +115,7 @@ def speed_at(kind: int, speed: float, decel: float, drag: float, v0: float, t: f
     return max((v0 + decel / drag) * math.exp(-drag * t) - decel / drag, 0.0)
 
 
-@njit(cache=True)
+@kernel()
 def travel_time(
     kind: int, speed: float, decel: float, drag: float, length: float, s: float
 ) -> float:

@@ -120,8 +120,7 @@ class Planner:
         model = p.ball_model
         inv_vmax = 1.0 / model.max_speed(ring.longest)
         kind, speed, decel, drag = model.kernel_args()
-        t0 = time.perf_counter()
-        found, _, expanded, states, offs = astar(
+        args = (
             grid.nx,
             grid.ny,
             p.cell,
@@ -149,6 +148,13 @@ class Planner:
             decel,
             drag,
         )
+        if not astar.signatures:
+            # The first search in a process compiles the kernel or loads it from
+            # numba's cache (seconds after a fresh install): do it before the clock,
+            # so plan_ms is the search alone in every process.
+            astar(*args)
+        t0 = time.perf_counter()
+        found, _, expanded, states, offs = astar(*args)
         plan_ms = (time.perf_counter() - t0) * 1e3
         if not found:
             return Plan("no_path", math.inf, (), int(expanded), plan_ms, kicker, self.heuristic)

@@ -16,9 +16,9 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from numba import njit
 
 from kickplan.ballmodel import travel_time
+from kickplan.jit import kernel
 
 __all__ = ["astar", "HEURISTIC_CODES", "segment_point_distance"]
 
@@ -28,12 +28,12 @@ HEURISTIC_CODES = {"paper": 0, "admissible": 1, "zero": 2}
 _GOAL_EPS = 1e-9  # SPEC: goal-line crossing tolerance at the posts
 
 
-@njit(cache=True, inline="always")
+@kernel(inline="always")
 def _less(fa: float, ca: int, fb: float, cb: int) -> bool:
     return fa < fb or (fa == fb and ca < cb)
 
 
-@njit(cache=True)
+@kernel()
 def _heap_push(hf, hc, hs, size, f, c, s):
     # Grow by doubling; the caller keeps the returned arrays.
     if size == hf.shape[0]:
@@ -60,7 +60,7 @@ def _heap_push(hf, hc, hs, size, f, c, s):
     return hf, hc, hs, size + 1
 
 
-@njit(cache=True)
+@kernel()
 def _heap_pop(hf, hc, hs, size):
     top_s = hs[0]
     size -= 1
@@ -88,7 +88,7 @@ def _heap_pop(hf, hc, hs, size):
     return top_s, size
 
 
-@njit(cache=True)
+@kernel()
 def segment_point_distance(ax, ay, bx, by, px, py):
     """Distance [m] from point p to the segment a–b."""
     vx = bx - ax
@@ -108,7 +108,7 @@ def segment_point_distance(ax, ay, bx, by, px, py):
     return math.sqrt(dx * dx + dy * dy)
 
 
-@njit(cache=True)
+@kernel()
 def _crosses_zone(ax, ay, bx, by, opp_x, opp_y, radius):
     for k in range(opp_x.shape[0]):
         if segment_point_distance(ax, ay, bx, by, opp_x[k], opp_y[k]) <= radius:
@@ -116,7 +116,7 @@ def _crosses_zone(ax, ay, bx, by, opp_x, opp_y, radius):
     return False
 
 
-@njit(cache=True)
+@kernel()
 def _goal_distance(x, y, goal_x, goal_half_y):
     dx = goal_x - x
     if dx < 0.0:
@@ -127,7 +127,7 @@ def _goal_distance(x, y, goal_x, goal_half_y):
     return math.sqrt(dx * dx + dy * dy)
 
 
-@njit(cache=True)
+@kernel()
 def astar(
     nx,
     ny,

@@ -9,14 +9,14 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from numba import njit
 
 from kickplan.ballmodel import distance_at
+from kickplan.jit import kernel
 
 __all__ = ["walk", "walk_rows", "arrival_times", "roll_possession", "zone_entries"]
 
 
-@njit(cache=True)
+@kernel()
 def _walk_one(pos, i, target_x, target_y, step, stop_at):
     """Move row ``i`` of ``pos`` up to ``step`` [m] towards the target, ``stop_at`` [m] short."""
     dx = target_x - pos[i, 0]
@@ -30,7 +30,7 @@ def _walk_one(pos, i, target_x, target_y, step, stop_at):
     pos[i, 1] += dy / d * m
 
 
-@njit(cache=True)
+@kernel()
 def walk(pos, target_x, target_y, speed, stop_at, duration):
     """Move each robot of ``pos`` (n×2, in place) straight towards the target.
 
@@ -42,7 +42,7 @@ def walk(pos, target_x, target_y, speed, stop_at, duration):
         _walk_one(pos, i, target_x, target_y, step, stop_at)
 
 
-@njit(cache=True)
+@kernel()
 def walk_rows(pos, rows, target_x, target_y, speed, stop_at, duration):
     """:func:`walk` for the rows ``rows`` of ``pos`` only (in place, no copy)."""
     step = speed * duration
@@ -50,7 +50,7 @@ def walk_rows(pos, rows, target_x, target_y, speed, stop_at, duration):
         _walk_one(pos, rows[k], target_x, target_y, step, stop_at)
 
 
-@njit(cache=True)
+@kernel()
 def arrival_times(pos, x, y, reach, at_reach, speed):
     """Time [s] each robot of ``pos`` (n×2) needs to come within ``reach`` [m] of (x, y).
 
@@ -65,7 +65,7 @@ def arrival_times(pos, x, y, reach, at_reach, speed):
     return out
 
 
-@njit(cache=True)
+@kernel()
 def roll_possession(
     bx,
     by,
@@ -133,7 +133,7 @@ def roll_possession(
     return total
 
 
-@njit(cache=True)
+@kernel()
 def zone_entries(bx, by, ux, uy, s_end, opp, radius):
     """Where the ball's path from 0 to ``s_end`` [m] enters each opponent's zone.
 
