@@ -29,14 +29,12 @@ import os
 import tempfile
 from collections.abc import Callable, Iterator
 from pathlib import Path
-from typing import Any, TypeVar
+from typing import Any
 
 import numba
 from numba.core import config as numba_config
 
 __all__ = ["kernel", "kernel_cache_dir"]
-
-F = TypeVar("F", bound=Callable[..., Any])
 
 
 def _writable(folder: Path) -> bool:
@@ -75,25 +73,27 @@ def kernel_cache_dir() -> Path | None:
 
 @contextlib.contextmanager
 def _numba_cache_dir(folder: Path) -> Iterator[None]:
-    previous = numba_config.CACHE_DIR
-    numba_config.CACHE_DIR = str(folder)
+    # numba's config module sets its attributes at run time, so mypy sees none.
+    previous = getattr(numba_config, "CACHE_DIR")  # noqa: B009
+    setattr(numba_config, "CACHE_DIR", str(folder))  # noqa: B010
     try:
         yield
     finally:
-        numba_config.CACHE_DIR = previous
+        setattr(numba_config, "CACHE_DIR", previous)  # noqa: B010
 
 
-def kernel(**options: Any) -> Callable[[F], F]:
+def kernel(**options: Any) -> Callable[[Callable[..., Any]], Any]:
     """``numba.njit(**options)`` with the cache in :func:`kernel_cache_dir`.
 
-    Use instead of ``@njit(cache=True, ...)`` for every kernel of the project.
+    Use instead of ``@njit(cache=True, ...)`` for every kernel of the project. The
+    result is numba's dispatcher (typed ``Any``: numba ships no type stubs).
     """
 
-    def decorate(func: F) -> F:
+    def decorate(func: Callable[..., Any]) -> Any:
         folder = kernel_cache_dir()
         if folder is None:
-            return numba.njit(cache=False, **options)(func)  # type: ignore[no-any-return]
+            return numba.njit(cache=False, **options)(func)
         with _numba_cache_dir(folder):
-            return numba.njit(cache=True, **options)(func)  # type: ignore[no-any-return]
+            return numba.njit(cache=True, **options)(func)
 
     return decorate
