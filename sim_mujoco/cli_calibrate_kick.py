@@ -108,9 +108,9 @@ def add_parser(subparsers) -> argparse.ArgumentParser:
         "--json",
         action="store_true",
         help=(
-            "print one JSON object: the SPEC keys (length, trials, distance_mean, distance_std, "
-            "direction_std_deg, falls) of the first --length, 'lengths' for all, 'rows' of "
-            "the table"
+            "print one JSON object: the keys length, trials, distance_mean, distance_std, "
+            "direction_std_deg and falls of the first --length, 'lengths' for all, 'rows' of "
+            "the table (docs/formats.md, section 8)"
         ),
     )
     p.set_defaults(func=run)

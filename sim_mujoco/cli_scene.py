@@ -24,7 +24,7 @@ def add_parser(subparsers) -> argparse.ArgumentParser:
         help="write a MuJoCo scene (MJCF) of a scenario; optionally render a frame or a video",
         description=__doc__.split("\n\n")[0],
     )
-    p.add_argument("scenario", type=Path, help="scenario JSON (SPEC section 4)")
+    p.add_argument("scenario", type=Path, help="scenario JSON (keys: docs/formats.md, section 1)")
     p.add_argument(
         "--out", type=Path, required=True, metavar="SCENE.xml", help="MJCF file to write"
     )

@@ -1,4 +1,7 @@
-"""``kickplan plan``: plan one scenario, or a JSON-lines batch (SPEC section 4)."""
+"""``kickplan plan``: plan one scenario, or a JSON-lines batch (SPEC section 4).
+
+The formats it reads and writes are described for users in docs/formats.md.
+"""
 
 from __future__ import annotations
 
@@ -17,12 +20,16 @@ from kickplan.plan import Plan
 from kickplan.planner import HEURISTICS, Planner
 from kickplan.scenario import Scenario, load_scenario, parse_scenario_json
 
-__all__ = ["add_parser", "run", "format_plan"]
+__all__ = ["add_parser", "run", "format_plan", "scenario_json"]
 
 EXAMPLES = """examples:
   kickplan plan --example --plot plan.png      # the bundled example scenario, with its picture
-  kickplan plan scenario.json --json            # one JSON object (SPEC section 4)
+  kickplan plan scenario.json --json            # one JSON object
   kickplan plan --batch scenarios.jsonl --json  # one result per input line
+  kickplan plan --example --print-scenario > scenario.json  # a copy to edit
+
+The scenario keys, the plan's JSON and the batch lines are described in
+docs/formats.md of the kickplan source tree.
 """
 
 
@@ -39,8 +46,20 @@ def add_parser(subparsers: Any) -> argparse.ArgumentParser:
         epilog=EXAMPLES,
         formatter_class=argparse.RawDescriptionHelpFormatter,
     )
-    p.add_argument("scenario", nargs="?", help="scenario JSON file (SPEC section 4)")
-    p.add_argument("--example", action="store_true", help="plan the bundled example scenario")
+    p.add_argument(
+        "scenario", nargs="?", help="scenario JSON file (keys: docs/formats.md, section 1)"
+    )
+    p.add_argument(
+        "--example",
+        action="store_true",
+        help=f"plan the bundled example scenario (kickplan/data/{EXAMPLE_SCENARIO})",
+    )
+    p.add_argument(
+        "--print-scenario",
+        action="store_true",
+        help="print the scenario as JSON, every key with its value (defaults filled in), "
+        "and plan nothing; with --example, a copy of the bundled one to edit",
+    )
     p.add_argument(
         "--heuristic", choices=HEURISTICS, default="paper", help="A* heuristic (default: paper)"
     )
@@ -87,6 +106,12 @@ def format_plan(plan: Plan, scenario: Scenario) -> str:
             f"  {', '.join(notes)}"
         )
     return "\n".join(lines)
+
+
+def scenario_json(scenario: Scenario) -> str:
+    """A scenario as JSON text, one top-level key per line (it parses back to the same)."""
+    items = [f"  {json.dumps(k)}: {json.dumps(v)}" for k, v in scenario.to_dict().items()]
+    return "{\n" + ",\n".join(items) + "\n}"
 
 
 class _PlannerCache:
@@ -161,8 +186,8 @@ def _run_batch(args: argparse.Namespace, cache: _PlannerCache) -> int:
 def run(args: argparse.Namespace) -> int:
     cache = _PlannerCache(args.heuristic, args.ball_model)
     if args.batch:
-        if args.scenario or args.example or args.plot:
-            raise InvalidInput("--batch", "takes no SCENARIO, --example or --plot")
+        if args.scenario or args.example or args.plot or args.print_scenario:
+            raise InvalidInput("--batch", "takes no SCENARIO, --example, --plot or --print-scenario")
         return _run_batch(args, cache)
     if args.example:
         if args.scenario:
@@ -172,6 +197,12 @@ def run(args: argparse.Namespace) -> int:
         path = Path(args.scenario)
     else:
         raise InvalidInput("scenario", "give a SCENARIO file, --example or --batch FILE")
+    if args.print_scenario:
+        if args.plot or args.ball_model:
+            # --ball-model FILE may hold a drag term that scenario params cannot express.
+            raise InvalidInput("--print-scenario", "takes no --plot or --ball-model")
+        print(scenario_json(load_scenario(path)))
+        return 0
     scenario = cache.scenario(load_scenario(path))
     plan = cache.plan(scenario)
     if args.json:
