@@ -97,7 +97,10 @@ def add_parser(subparsers: argparse._SubParsersAction) -> argparse.ArgumentParse
         help="write results.json, results.jsonl, summary.json, table.md, success.png "
         "and game_planning_vs_expert.png here",
     )
-    p.add_argument("--json", action="store_true", help="print the summary as one JSON object ({\"setups\": [...]}; docs/formats.md, section 4)",
+    p.add_argument(
+        "--json",
+        action="store_true",
+        help='print the summary as one JSON object ({"setups": [...]}; docs/formats.md, section 4)',
     )
     p.set_defaults(func=run)
     return p

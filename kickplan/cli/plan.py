@@ -187,7 +187,9 @@ def run(args: argparse.Namespace) -> int:
     cache = _PlannerCache(args.heuristic, args.ball_model)
     if args.batch:
         if args.scenario or args.example or args.plot or args.print_scenario:
-            raise InvalidInput("--batch", "takes no SCENARIO, --example, --plot or --print-scenario")
+            raise InvalidInput(
+                "--batch", "takes no SCENARIO, --example, --plot or --print-scenario"
+            )
         return _run_batch(args, cache)
     if args.example:
         if args.scenario:
