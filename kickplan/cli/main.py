@@ -5,6 +5,10 @@ which adds its parser and sets ``func`` (a callable taking the parsed args and
 returning an exit code). Modules of the physics layers are imported to build
 their parsers, so they must import mujoco/placo only inside their ``run``:
 ``kickplan plan`` and ``--help`` never load physics.
+
+Every parser is a :class:`~kickplan.cli.parsing.KickplanParser` (one-line errors,
+defaults in ``--help``) and ends its help with the pointer to the formats
+reference; option values are checked while parsing (:mod:`kickplan.cli.values`).
 """
 
 from __future__ import annotations
@@ -15,6 +19,7 @@ import importlib.util
 import sys
 from collections.abc import Sequence
 
+from kickplan.cli.parsing import KickplanParser, with_formats_reference
 from kickplan.errors import KickplanError
 
 __all__ = ["main", "build_parser", "SUBCOMMANDS", "CALIBRATE_SUBCOMMANDS"]
@@ -43,7 +48,7 @@ def _available(module: str) -> bool:
 
 def build_parser() -> argparse.ArgumentParser:
     """The full argument parser (subcommands whose module is absent are left out)."""
-    parser = argparse.ArgumentParser(
+    parser = KickplanParser(
         prog="kickplan",
         description=(
             "Plan a RoboCup humanoid attack as a path for the ball (A* over kicks, after "
@@ -55,7 +60,7 @@ def build_parser() -> argparse.ArgumentParser:
     sub.required = True
     for _name, module in SUBCOMMANDS:
         if _available(module):
-            importlib.import_module(module).add_parser(sub)
+            with_formats_reference(importlib.import_module(module).add_parser(sub))
     calibrate_modules = [(n, m) for n, m in CALIBRATE_SUBCOMMANDS if _available(m)]
     if calibrate_modules:
         cal = sub.add_parser(
@@ -66,8 +71,9 @@ def build_parser() -> argparse.ArgumentParser:
         cal_sub = cal.add_subparsers(dest="calibrate_command", metavar="WHAT")
         cal_sub.required = True
         for _, module in calibrate_modules:
-            importlib.import_module(module).add_parser(cal_sub)
-    return parser
+            with_formats_reference(importlib.import_module(module).add_parser(cal_sub))
+        with_formats_reference(cal)
+    return with_formats_reference(parser)
 
 
 def main(argv: Sequence[str] | None = None) -> int:

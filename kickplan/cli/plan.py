@@ -11,17 +11,20 @@ from pathlib import Path
 from typing import Any, TextIO
 
 from kickplan.cli.common import add_ball_model_option, resolve_ball_model
+from kickplan.cli.values import image_file
 from kickplan.data import EXAMPLE_SCENARIO, data_path
 from kickplan.errors import InvalidInput, KickplanError
 from kickplan.plan import Plan
 from kickplan.planner import HEURISTICS, Planner
 from kickplan.scenario import Scenario, load_scenario, parse_scenario_json
+from kickplan.wording import counted
 
 __all__ = ["add_parser", "run", "format_plan"]
 
 EXAMPLES = """examples:
   kickplan plan --example --plot plan.png      # the bundled example scenario, with its picture
-  kickplan plan scenario.json --json            # one JSON object (SPEC section 4)
+  kickplan plan --print-scenario > my.json      # a copy of the bundled example, to edit
+  kickplan plan scenario.json --json            # one JSON object
   kickplan plan --batch scenarios.jsonl --json  # one result per input line
 """
 
@@ -37,19 +40,26 @@ def add_parser(subparsers: Any) -> argparse.ArgumentParser:
             "is Dijkstra."
         ),
         epilog=EXAMPLES,
-        formatter_class=argparse.RawDescriptionHelpFormatter,
     )
-    p.add_argument("scenario", nargs="?", help="scenario JSON file (SPEC section 4)")
+    p.add_argument("scenario", nargs="?", help="scenario JSON file")
     p.add_argument("--example", action="store_true", help="plan the bundled example scenario")
     p.add_argument(
-        "--heuristic", choices=HEURISTICS, default="paper", help="A* heuristic (default: paper)"
+        "--print-scenario",
+        action="store_true",
+        help="print the bundled example scenario's JSON (a starting point to copy and edit) "
+        "and exit",
     )
+    p.add_argument("--heuristic", choices=HEURISTICS, default="paper", help="A* heuristic")
     p.add_argument("--json", action="store_true", help="print one JSON object per plan")
     p.add_argument(
         "--batch", metavar="FILE.jsonl", help="plan one scenario per line ('-' for stdin)"
     )
     p.add_argument(
-        "--plot", metavar="OUT.png", help="draw the field, robots and plan (one scenario)"
+        "--plot",
+        metavar="OUT.png",
+        type=image_file,
+        help="draw the field, robots and plan (one scenario) into this picture "
+        "(.png, .pdf, .svg or .jpg; default: no picture)",
     )
     add_ball_model_option(p)
     p.set_defaults(func=run)
@@ -66,7 +76,7 @@ def format_plan(plan: Plan, scenario: Scenario) -> str:
         return "\n".join(lines)
     kx, ky = scenario.teammates[plan.kicker]
     lines.append(
-        f"plan: {len(plan.kicks)} kick(s), cost {plan.cost:.3f} s "
+        f"plan: {counted(len(plan.kicks), 'kick')}, cost {plan.cost:.3f} s "
         f"(heuristic {plan.heuristic}, ball model {scenario.params.ball_model.kind}, "
         f"expanded {plan.expanded}, {plan.plan_ms:.2f} ms)"
     )
@@ -148,17 +158,24 @@ def _run_batch(args: argparse.Namespace, cache: _PlannerCache) -> int:
                 out.write(json.dumps(plan.to_dict()) + "\n")
             else:
                 status = (
-                    f"cost {plan.cost:.3f} s, {len(plan.kicks)} kicks" if plan.ok else "no path"
+                    f"cost {plan.cost:.3f} s, {counted(len(plan.kicks), 'kick')}"
+                    if plan.ok
+                    else "no path"
                 )
                 out.write(f"line {lineno}: {status}\n")
     out.flush()
     if bad:
-        print(f"kickplan plan: {bad} bad line(s) in {args.batch}", file=sys.stderr)
+        print(f"kickplan plan: {counted(bad, 'bad line')} in {args.batch}", file=sys.stderr)
         return 2
     return 0
 
 
 def run(args: argparse.Namespace) -> int:
+    if args.print_scenario:
+        if args.scenario or args.batch:
+            raise InvalidInput("--print-scenario", "prints the bundled example; give no SCENARIO")
+        sys.stdout.write(data_path(EXAMPLE_SCENARIO).read_text())
+        return 0
     cache = _PlannerCache(args.heuristic, args.ball_model)
     if args.batch:
         if args.scenario or args.example or args.plot:
@@ -174,15 +191,19 @@ def run(args: argparse.Namespace) -> int:
         raise InvalidInput("scenario", "give a SCENARIO file, --example or --batch FILE")
     scenario = cache.scenario(load_scenario(path))
     plan = cache.plan(scenario)
+    if args.plot:
+        # Drawn before anything is printed, so a picture that cannot be written leaves
+        # one error line and no plan on stdout. matplotlib loads only when asked for.
+        from kickplan.plot import plot_plan
+
+        try:
+            plot_plan(scenario, plan, args.plot)
+        except OSError as exc:
+            raise InvalidInput("--plot", f"cannot write {args.plot} ({exc.strerror})") from None
     if args.json:
         print(json.dumps(plan.to_dict()))
     else:
         print(format_plan(plan, scenario))
-    if args.plot:
-        # matplotlib is imported only when a picture is asked for.
-        from kickplan.plot import plot_plan
-
-        plot_plan(scenario, plan, args.plot)
-        if not args.json:
+        if args.plot:
             print(f"picture: {args.plot}")
     return 0

@@ -1,0 +1,63 @@
+"""The ``kickplan`` parser class and its ``--help`` layout, shared by every subcommand."""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from typing import NoReturn
+
+__all__ = ["KickplanParser", "HelpFormatter", "FORMATS_REFERENCE", "with_formats_reference"]
+
+#: Where every ``--help`` sends a user for the file formats (scenario JSON, plan
+#: output, batch lines, results.json, trajectory CSV, ball_model.json, kick table).
+FORMATS_REFERENCE = "file formats: docs/formats.md in the project"
+
+
+class HelpFormatter(argparse.ArgumentDefaultsHelpFormatter):
+    """Every option's default in its help, and hand-laid-out text kept as written.
+
+    argparse's own defaults formatter appends ``(default: %(default)s)`` to every
+    option; here it is left out where the help already states its default (many say
+    what ``None`` means: "default: the shipped table") and for flags, whose default
+    is always "off". A description or epilog with line breaks (examples, a
+    docstring paragraph) is printed as written; one without is wrapped.
+    """
+
+    def _get_help_string(self, action: argparse.Action) -> str:
+        text = action.help or ""
+        if (
+            "default" in text
+            or action.default in (None, False, argparse.SUPPRESS)
+            or not action.option_strings
+        ):
+            return text
+        return text + " (default: %(default)s)"
+
+    def _fill_text(self, text: str, width: int, indent: str) -> str:
+        if "\n" in text:
+            return "".join(indent + line for line in text.splitlines(keepends=True))
+        return super()._fill_text(text, width, indent)
+
+
+class KickplanParser(argparse.ArgumentParser):
+    """argparse's errors as one line (no usage block) naming the option, exit code 2.
+
+    The project's rule for bad input is one line on stderr and exit 2; argparse's
+    default prints the whole usage first, which for ``validate`` is a dozen lines.
+    """
+
+    def __init__(self, *args, **kwargs) -> None:
+        kwargs.setdefault("formatter_class", HelpFormatter)
+        super().__init__(*args, **kwargs)
+
+    def error(self, message: str) -> NoReturn:
+        print(f"{self.prog}: error: {message} (see {self.prog} --help)", file=sys.stderr)
+        sys.exit(2)
+
+
+def with_formats_reference(parser: argparse.ArgumentParser) -> argparse.ArgumentParser:
+    """Append the pointer to the formats reference to ``parser``'s epilog."""
+    parser.epilog = f"{parser.epilog.rstrip()}\n\n{FORMATS_REFERENCE}\n" if parser.epilog else (
+        FORMATS_REFERENCE
+    )
+    return parser
