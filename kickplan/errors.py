@@ -5,8 +5,22 @@ from __future__ import annotations
 __all__ = ["KickplanError", "InvalidInput", "InvalidScenario", "BallModelError"]
 
 
+def _restore(cls: type, args: tuple, state: dict) -> KickplanError:
+    exc = cls.__new__(cls)
+    exc.args = args
+    exc.__dict__.update(state)
+    return exc
+
+
 class KickplanError(Exception):
     """Root of every error raised on purpose by kickplan, controllers and sim_mujoco."""
+
+    def __reduce__(self):
+        # Subclasses take their own constructor arguments (field, reason, ...), which
+        # Exception's pickling does not know: it would call cls(*args) and fail, and an
+        # error raised in a worker process would reach the parent as "a worker process
+        # died". Rebuilt from args and attributes, it arrives as itself.
+        return (_restore, (type(self), self.args, self.__dict__))
 
 
 class InvalidInput(KickplanError, ValueError):

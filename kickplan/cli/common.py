@@ -19,12 +19,26 @@ def add_ball_model_option(parser: argparse.ArgumentParser) -> None:
         "--ball-model",
         metavar="MODEL",
         default=None,
+        type=_ball_model_choice,
         help=(
             "ball model for the planner: 'constant' (the paper's constant speed), "
             "'deceleration' (params.deceleration, default 0.5 m/s^2), or a ball_model.json "
             "written by `kickplan calibrate ball` (default: the scenario's params)"
         ),
     )
+
+
+def _ball_model_choice(text: str) -> str:
+    """``--ball-model``'s value, checked while parsing (the file is read later)."""
+    if text in ("constant", "deceleration"):
+        return text
+    if Path(text).is_dir():
+        raise argparse.ArgumentTypeError(f"{text} is a folder, expected a ball_model.json file")
+    if not Path(text).exists():
+        raise argparse.ArgumentTypeError(
+            f"{text!r} is neither 'constant', 'deceleration' nor an existing file"
+        )
+    return text
 
 
 def resolve_ball_model(value: str | None, params: PlannerParams) -> PlannerParams:

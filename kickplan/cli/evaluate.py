@@ -12,14 +12,22 @@ from typing import Any
 
 from kickplan.cli.common import (
     add_ball_model_option,
-    parse_float_list,
     resolve_ball_model,
     stderr_is_tty,
 )
+from kickplan.cli.values import SEED, input_file, integer, kick_lengths, output_dir, real
 from kickplan.errors import InvalidInput
 from kickplan.params import PlannerParams
+from kickplan.wording import counted
 
-__all__ = ["add_parser", "run"]
+__all__ = ["add_parser", "run", "MAX_GAMES", "MAX_WORKERS"]
+
+#: Most layouts of each kind one run takes: 16 setups of 100,000 layouts already
+#: hold 1.6 million games in memory; beyond that a typo (an extra zero or three)
+#: would fill the memory instead of answering.
+MAX_GAMES = 100_000
+#: Most local worker processes (one per core is what pays; thousands would fork-bomb).
+MAX_WORKERS = 256
 
 
 def _names(text: str) -> tuple[str, ...]:
@@ -39,51 +47,63 @@ def add_parser(subparsers: argparse._SubParsersAction) -> argparse.ArgumentParse
     p.add_argument(
         "--strategies",
         default="planning,reactive,forward,expert",
-        help="comma-separated: planning, reactive, forward, expert (default: all)",
+        help="comma-separated: planning, reactive, forward, expert",
+    )
+    p.add_argument("--layouts", default="random,attack", help="comma-separated: random, attack")
+    p.add_argument(
+        "--kick-lengths",
+        default="2,4",
+        type=kick_lengths,
+        help="comma-separated kick lengths, each in [0.2, 9] m",
     )
     p.add_argument(
-        "--layouts", default="random,attack", help="comma-separated: random, attack (default: both)"
+        "--games",
+        type=integer(1, MAX_GAMES),
+        default=100,
+        help=f"layouts of each kind, 1 to {MAX_GAMES}",
     )
+    p.add_argument("--seed", type=SEED, default=0, help="seed of layouts and draws (>= 0)")
     p.add_argument(
-        "--kick-lengths", default="2,4", help="comma-separated kick lengths [m] (default: 2,4)"
+        "--workers",
+        type=integer(1, MAX_WORKERS),
+        default=2,
+        help="local worker processes (1 plays in this process; never more than the games)",
     )
-    p.add_argument("--games", type=int, default=100, help="layouts of each kind (default: 100)")
-    p.add_argument("--seed", type=int, default=0, help="seed of layouts and draws (default: 0)")
-    p.add_argument("--workers", type=int, default=2, help="local worker processes (default: 2)")
     add_ball_model_option(p)
     p.add_argument(
         "--expert-table",
         metavar="PATH",
+        type=input_file,
         default=None,
         help="expert table in Rhoban's JSON format (default: the shipped table "
         "of each kick length, kickplan/data/expert_table_<L>m.json)",
     )
     p.add_argument(
         "--ball-offset",
-        type=float,
+        type=real(minimum=0),
         default=0.2,
-        help="the ball's distance from our robot in the layouts [m] (default: 0.2)",
+        help="the ball's distance from our robot in the layouts [m]",
     )
     p.add_argument(
         "--kick-direction-noise",
-        type=float,
+        type=real(minimum=0),
         default=0.0,
         metavar="DEG",
         help="std of the kick direction error [deg] (default: 0, kicks as planned)",
     )
     p.add_argument(
         "--kick-length-noise",
-        type=float,
+        type=real(minimum=0),
         default=0.0,
         metavar="FRACTION",
-        help="relative std of the kick length error (default: 0)",
+        help="relative std of the kick length error",
     )
     p.add_argument(
         "--post-margin",
-        type=float,
+        type=real(minimum=0),
         default=0.0,
         metavar="M",
-        help="a goal needs |y| <= goal_half_width - M at the line [m] (default: 0)",
+        help="a goal needs |y| <= goal_half_width - M at the line [m]",
     )
     p.add_argument(
         "--static-teammates",
@@ -93,11 +113,12 @@ def add_parser(subparsers: argparse._SubParsersAction) -> argparse.ArgumentParse
     p.add_argument(
         "--out",
         metavar="DIR",
+        type=output_dir,
         default=None,
         help="write results.json, results.jsonl, summary.json, table.md, success.png "
-        "and game_planning_vs_expert.png here",
+        "and game_planning_vs_expert.png here (default: write nothing, print the table)",
     )
-    p.add_argument("--json", action="store_true", help="print the SPEC section 6 summary as JSON")
+    p.add_argument("--json", action="store_true", help="print the summary as one JSON object")
     p.set_defaults(func=run)
     return p
 
@@ -106,10 +127,6 @@ def _config(args: argparse.Namespace):
     from kickplan.game.config import GameConfig
     from kickplan.game.evaluation import EvalConfig
 
-    if not (math.isfinite(args.kick_direction_noise) and args.kick_direction_noise >= 0):
-        raise InvalidInput(
-            "--kick-direction-noise", f"must be >= 0, got {args.kick_direction_noise}"
-        )
     params = resolve_ball_model(args.ball_model, PlannerParams())
     game = GameConfig(
         params=params,
@@ -118,19 +135,15 @@ def _config(args: argparse.Namespace):
         post_margin=args.post_margin,
         teammates_follow=not args.static_teammates,
     )
-    if args.workers < 1:
-        raise InvalidInput("--workers", f"must be >= 1, got {args.workers}")
-    if args.expert_table is not None and not Path(args.expert_table).is_file():
-        raise InvalidInput("--expert-table", f"no such file: {args.expert_table}")
     return EvalConfig(
         strategies=_names(args.strategies),
         layouts=_names(args.layouts),
-        kick_lengths=parse_float_list(args.kick_lengths, "--kick-lengths"),
+        kick_lengths=args.kick_lengths,
         games=args.games,
         seed=args.seed,
         game=game,
         ball_offset=args.ball_offset,
-        expert_table=args.expert_table,
+        expert_table=None if args.expert_table is None else str(args.expert_table),
     )
 
 
@@ -183,6 +196,15 @@ def run(args: argparse.Namespace) -> int:
     cfg = _config(args)
     tables = expert_tables(cfg)  # a corrupt table fails here, before any game
     tasks = game_tasks(cfg)
+    # Every layout drawn here, before a worker starts or a file is written: a setting
+    # no layout can be drawn with (a --ball-offset that leaves no room for the ball)
+    # is then one error line, not a failed run with half its files.
+    layouts = [
+        cfg.layout(kind, k).to_dict(cfg.kick_lengths)
+        for kind in cfg.layouts
+        for k in range(cfg.games)
+    ]
+    workers = min(args.workers, len(tasks))
     out = Path(args.out) if args.out else None
     partial = None
     if out is not None:
@@ -208,7 +230,7 @@ def run(args: argparse.Namespace) -> int:
 
     t0 = time.perf_counter()
     try:
-        records = run_tasks(cfg, tasks, workers=args.workers, on_result=on_result, tables=tables)
+        records = run_tasks(cfg, tasks, workers=workers, on_result=on_result, tables=tables)
     finally:
         if bar is not None:
             bar.close()
@@ -218,7 +240,7 @@ def run(args: argparse.Namespace) -> int:
         if out is not None:
             order = {t.game_id: k for k, t in enumerate(tasks)}
             kept = sorted(records, key=lambda r: order[r["game"]])
-            _write_results(out, cfg, kept, len(tasks), wall)
+            _write_results(out, cfg, layouts, kept, len(tasks), wall)
     summary = summarize(records, cfg)
     summary["wall_s"] = wall
     if out is not None:
@@ -228,19 +250,20 @@ def run(args: argparse.Namespace) -> int:
     else:
         _print_table(summary)
         print(
-            f"{len(records)} games in {wall:.1f} s" + (f"; wrote {out}" if out else ""),
+            f"{counted(len(records), 'game')} in {wall:.1f} s" + (f"; wrote {out}" if out else ""),
             file=sys.stderr,
         )
     return 0
 
 
 def _write_results(
-    out: Path, cfg: Any, records: list[dict[str, Any]], total: int, wall: float
+    out: Path,
+    cfg: Any,
+    layouts: list[dict[str, Any]],
+    records: list[dict[str, Any]],
+    total: int,
+    wall: float,
 ) -> None:
-    layouts = []
-    for kind in cfg.layouts:
-        for k in range(cfg.games):
-            layouts.append(cfg.layout(kind, k).to_dict(cfg.kick_lengths))
     doc = {
         "config": _config_dict(cfg),
         "complete": len(records) == total,

@@ -57,7 +57,9 @@ class KickplanParser(argparse.ArgumentParser):
 
 def with_formats_reference(parser: argparse.ArgumentParser) -> argparse.ArgumentParser:
     """Append the pointer to the formats reference to ``parser``'s epilog."""
-    parser.epilog = f"{parser.epilog.rstrip()}\n\n{FORMATS_REFERENCE}\n" if parser.epilog else (
-        FORMATS_REFERENCE
+    parser.epilog = (
+        f"{parser.epilog.rstrip()}\n\n{FORMATS_REFERENCE}\n"
+        if parser.epilog
+        else (FORMATS_REFERENCE)
     )
     return parser

@@ -83,11 +83,15 @@ def _check_bounds(
     value: float, minimum: float | None, above: float | None, maximum: float | None
 ) -> None:
     if minimum is not None and value < minimum:
-        raise argparse.ArgumentTypeError(f"must be >= {minimum:g}, got {value:g}")
+        raise argparse.ArgumentTypeError(f"must be >= {_show(minimum)}, got {_show(value)}")
     if above is not None and value <= above:
-        raise argparse.ArgumentTypeError(f"must be > {above:g}, got {value:g}")
+        raise argparse.ArgumentTypeError(f"must be > {_show(above)}, got {_show(value)}")
     if maximum is not None and value > maximum:
-        raise argparse.ArgumentTypeError(f"must be <= {maximum:g}, got {value:g}")
+        raise argparse.ArgumentTypeError(f"must be <= {_show(maximum)}, got {_show(value)}")
+
+
+def _show(value: float) -> str:
+    return str(value) if isinstance(value, int) else f"{value:g}"
 
 
 #: Seeds: numpy's SeedSequence takes any integer >= 0 (a negative one is its ValueError).
