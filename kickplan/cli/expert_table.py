@@ -16,9 +16,15 @@ import sys
 from dataclasses import fields
 from pathlib import Path
 
+from kickplan.cli.values import SEED, input_file, integer, kick_length, output_file, real
 from kickplan.errors import InvalidInput
 
-__all__ = ["add_parser", "run"]
+__all__ = ["add_parser", "run", "MAX_ROWS", "MAX_SAMPLES"]
+
+#: Most ranked rows per lattice point: there are 360 / 5 = 72 candidate headings.
+MAX_ROWS = 72
+#: Most noise samples per kick (the default is 16; the build time grows with it).
+MAX_SAMPLES = 1024
 
 
 def add_parser(subparsers: argparse._SubParsersAction) -> argparse.ArgumentParser:
@@ -36,54 +42,56 @@ def add_parser(subparsers: argparse._SubParsersAction) -> argparse.ArgumentParse
     )
     p.add_argument(
         "--kick-length",
-        type=float,
+        type=kick_length,
         default=d.kick_length,
-        help=f"kick length [m] (default {d.kick_length})",
+        help="kick length, in [0.2, 9] m",
     )
-    p.add_argument("--out", metavar="PATH", help="where to write the table")
+    p.add_argument(
+        "--out", metavar="PATH", type=output_file, help="where to write the table (required)"
+    )
     p.add_argument(
         "--check",
         metavar="PATH",
-        help="rebuild PATH from its recorded parameters; exit 1 if the result differs",
+        type=input_file,
+        help="rebuild PATH from its recorded parameters; exit 1 if the result differs "
+        "(instead of --out)",
     )
-    p.add_argument(
-        "--seed", type=int, default=d.seed, help=f"seed of the noise samples (default {d.seed})"
-    )
+    p.add_argument("--seed", type=SEED, default=d.seed, help="seed of the noise samples (>= 0)")
     p.add_argument(
         "--rows",
-        type=int,
+        type=integer(1, MAX_ROWS),
         default=d.rows,
-        help=f"ranked headings kept per point (default {d.rows})",
+        help=f"ranked headings kept per point, 1 to {MAX_ROWS}",
     )
     p.add_argument(
         "--samples",
-        type=int,
+        type=integer(1, MAX_SAMPLES),
         default=d.samples,
-        help=f"noise samples per kick (default {d.samples})",
+        help=f"noise samples per kick, 1 to {MAX_SAMPLES}",
     )
     p.add_argument(
         "--direction-noise-deg",
-        type=float,
+        type=real(minimum=0),
         default=d.direction_noise_deg,
-        help=f"std of the direction error [deg] (default {d.direction_noise_deg})",
+        help="std of the direction error [deg]",
     )
     p.add_argument(
         "--length-noise",
-        type=float,
+        type=real(minimum=0),
         default=d.length_noise,
-        help=f"relative std of the length error (default {d.length_noise})",
+        help="relative std of the length error",
     )
     p.add_argument(
         "--kick-cost",
-        type=float,
+        type=real(above=0),
         default=d.kick_cost,
-        help=f"time per kick besides walking [s] (default {d.kick_cost})",
+        help="time per kick besides walking [s]",
     )
     p.add_argument(
         "--out-penalty",
-        type=float,
+        type=real(minimum=0),
         default=d.out_penalty,
-        help=f"extra cost of a ball out of the field [s] (default {d.out_penalty})",
+        help="extra cost of a ball out of the field [s]",
     )
     p.set_defaults(func=run)
     return p
@@ -93,6 +101,8 @@ def run(args: argparse.Namespace) -> int:
     from kickplan.game.expert_builder import ExpertTableConfig, build_expert_table
     from kickplan.game.expert_table import load_expert_table
 
+    if args.check and args.out:
+        raise InvalidInput("--check", "give --check FILE or --out FILE, not both")
     if args.check:
         have = load_expert_table(args.check)
         gen = (have.meta or {}).get("generator")
@@ -120,6 +130,7 @@ def run(args: argparse.Namespace) -> int:
     )
     table = build_expert_table(cfg)
     try:
+        args.out.parent.mkdir(parents=True, exist_ok=True)
         table.save(args.out)
     except OSError as exc:
         raise InvalidInput("--out", f"cannot write {args.out}: {exc.strerror}") from None

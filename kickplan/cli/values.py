@@ -18,6 +18,7 @@ from __future__ import annotations
 import argparse
 import math
 import os
+import tempfile
 from collections.abc import Callable
 from pathlib import Path
 
@@ -35,6 +36,7 @@ __all__ = [
     "output_file",
     "output_dir",
     "image_file",
+    "output_file_named",
     "IMAGE_SUFFIXES",
 ]
 
@@ -124,11 +126,25 @@ def _first_existing(path: Path) -> Path:
     return Path(path.anchor or ".")  # pragma: no cover - the root always exists
 
 
-def _creatable(path: Path) -> None:
-    """Refuse a path that cannot be created because an ancestor is a regular file."""
-    base = _first_existing(path.absolute().parent)
+def _writable(path: Path, text: str) -> None:
+    """Refuse ``path`` (a file or folder to create, or a folder to write into) where nothing
+    can be created: under a regular file, or in a folder the file system refuses.
+
+    The test creates and removes an empty folder in the nearest existing folder:
+    ``os.access`` cannot tell, since it answers yes to root everywhere, ``/proc`` included.
+    """
+    base = _first_existing(path.absolute())
+    if base == path.absolute() and not base.is_dir():
+        base = base.parent  # an existing file to replace: its folder must take files
     if not base.is_dir():
-        raise argparse.ArgumentTypeError(f"cannot create {path}: {base} is a file, not a folder")
+        raise argparse.ArgumentTypeError(f"cannot create {text}: {base} is a file, not a folder")
+    try:
+        with tempfile.TemporaryDirectory(dir=base, prefix=".kickplan-write-test-"):
+            pass
+    except OSError as exc:
+        raise argparse.ArgumentTypeError(
+            f"cannot write {text}: {base} does not take new files ({exc.strerror})"
+        ) from None
 
 
 def input_file(text: str) -> Path:
@@ -157,7 +173,7 @@ def output_file(text: str) -> Path:
     # "out/" names a folder even before it exists (Path would drop the slash).
     if not text or text.endswith(("/", os.sep)) or path.is_dir():
         raise argparse.ArgumentTypeError(f"{text!r} is a folder; give a file name")
-    _creatable(path)
+    _writable(path, text)
     return path
 
 
@@ -166,15 +182,23 @@ def output_dir(text: str) -> Path:
     path = Path(text)
     if path.exists() and not path.is_dir():
         raise argparse.ArgumentTypeError(f"{text} is a file, expected a folder")
-    _creatable(path)
+    _writable(path, text)
     return path
 
 
-def image_file(text: str) -> Path:
-    """A picture to write: an :func:`output_file` whose suffix names the format."""
-    path = output_file(text)
-    if path.suffix.lower() not in IMAGE_SUFFIXES:
-        raise argparse.ArgumentTypeError(
-            f"{text}: name the picture with one of {', '.join(IMAGE_SUFFIXES)}"
-        )
-    return path
+def output_file_named(*suffixes: str) -> Callable[[str], Path]:
+    """An :func:`output_file` whose name ends with one of ``suffixes`` (the format)."""
+
+    def parse(text: str) -> Path:
+        path = output_file(text)
+        if path.suffix.lower() not in suffixes:
+            raise argparse.ArgumentTypeError(
+                f"{text}: the file name must end with {' or '.join(suffixes)}"
+            )
+        return path
+
+    return parse
+
+
+#: A picture matplotlib writes, its format named by the suffix.
+image_file = output_file_named(*IMAGE_SUFFIXES)
