@@ -14,16 +14,34 @@ from pathlib import Path
 from typing import Any
 
 from kickplan.cli.common import (
+    MAX_GAMES,
+    MAX_WORKERS,
     add_ball_model_option,
-    parse_float_list,
     resolve_ball_model,
     stderr_is_tty,
+    usable_cpus,
+)
+from kickplan.cli.values import (
+    SEED,
+    input_dir,
+    input_file,
+    integer,
+    kick_lengths,
+    output_dir,
+    real,
 )
 from kickplan.errors import InvalidInput
+from kickplan.wording import counted
+from sim_mujoco.validate.games import DEFAULT_GAMES
 
 __all__ = ["add_parser", "run", "DEFAULT_OUT"]
 
 DEFAULT_OUT = "kickplan-validate"
+#: A game's simulated time cap at most a day [s]: more is a typo, not a game.
+MAX_TIME_CAP = 86_400.0
+#: The ball is sampled on physics steps (2 ms): a faster rate would be recorded slower
+#: than asked for, silently.
+MAX_RECORD_HZ = 500.0
 
 EXAMPLES = """examples:
   kickplan validate                        # the embedded quick run -> ./kickplan-validate/
@@ -36,6 +54,9 @@ EXAMPLES = """examples:
 
 
 def add_parser(subparsers: Any) -> argparse.ArgumentParser:
+    from kickplan.planner import HEURISTICS
+
+    cpus = usable_cpus()
     p = subparsers.add_parser(
         "validate",
         help="play attacks under MuJoCo physics and compare them with the plans and the 2D game",
@@ -48,68 +69,91 @@ def add_parser(subparsers: Any) -> argparse.ArgumentParser:
             "evaluate`, in DIR/results.json and DIR/report.md."
         ),
         epilog=EXAMPLES,
-        formatter_class=argparse.RawDescriptionHelpFormatter,
     )
     p.add_argument(
-        "scenarios", nargs="*", metavar="SCENARIO", help="scenario JSON files (instead of layouts)"
+        "scenarios",
+        nargs="*",
+        metavar="SCENARIO",
+        type=input_file,
+        help="scenario JSON files (instead of layouts)",
     )
     sel = p.add_argument_group("which games (as kickplan evaluate)")
     sel.add_argument(
         "--quick", action="store_true", help="the embedded default run (also with no selection)"
     )
     sel.add_argument(
-        "--layouts", metavar="KINDS", help="comma-separated layout kinds: attack, random"
+        "--layouts",
+        metavar="KINDS",
+        help="comma-separated layout kinds: attack, random (default: attack; with no "
+        "selection, the embedded default run: attack,random)",
     )
-    sel.add_argument("--games", type=int, metavar="N", help="layouts of each kind (default 3)")
+    sel.add_argument(
+        "--games",
+        type=integer(1, MAX_GAMES),
+        metavar="N",
+        help=f"layouts of each kind, 1 to {MAX_GAMES} (default: {DEFAULT_GAMES})",
+    )
     sel.add_argument(
         "--kick-lengths",
         metavar="L",
-        help="comma-separated kick lengths [m] (default 4; scenarios: their own)",
+        type=kick_lengths,
+        help="comma-separated kick lengths, each in [0.2, 9] m (default: 4; scenarios: their "
+        "own longest)",
     )
     sel.add_argument(
-        "--seed", type=int, default=0, help="seed of the layouts and of every game (default 0)"
+        "--seed", type=SEED, default=0, help="seed of the layouts and of every game (>= 0)"
     )
     sel.add_argument(
         "--strategies",
         "--strategy",
         dest="strategies",
         metavar="S",
-        help="comma-separated strategies: planning, reactive, forward, expert (default planning; "
+        help="comma-separated strategies: planning, reactive, forward, expert (default: planning; "
         "the embedded default run: planning,forward)",
     )
-    sel.add_argument("--expert-table", metavar="PATH", help="the expert strategy's table")
+    sel.add_argument(
+        "--expert-table",
+        metavar="PATH",
+        type=input_file,
+        help="the expert strategy's table (default: the shipped one of the kick length)",
+    )
     pl = p.add_argument_group("planner and models")
-    pl.add_argument("--heuristic", default="paper", help="planner heuristic (default paper)")
+    pl.add_argument("--heuristic", choices=HEURISTICS, default="paper", help="planner heuristic")
     add_ball_model_option(pl)
     pl.add_argument(
         "--compare-model",
         action="append",
         default=[],
         metavar="FILE",
+        type=input_file,
         help="also report the timing errors of the planner-usable models in FILE "
-        "(a `kickplan calibrate ball` output); repeatable",
+        "(a `kickplan calibrate ball` output); repeatable (default: none)",
     )
     ph = p.add_argument_group("physics")
     ph.add_argument(
         "--time-cap",
-        type=float,
+        type=real(above=0, maximum=MAX_TIME_CAP),
         default=120.0,
-        help="simulated time cap of a game [s] (default 120)",
+        help=f"simulated time cap of a game [s], at most {MAX_TIME_CAP:g}",
     )
     ph.add_argument(
         "--ball-offset",
-        type=float,
+        type=real(minimum=0),
         default=0.3,
-        help="ball distance from our first robot in generated layouts [m] (default 0.3, more "
+        help="ball distance from our first robot in generated layouts [m] (more "
         "than the paper's 0.2 so the ball clears the robot's feet)",
     )
     ph.add_argument(
-        "--record-hz", type=float, default=100.0, help="trajectory sample rate [Hz] (>= 50)"
+        "--record-hz",
+        type=real(minimum=50, maximum=MAX_RECORD_HZ),
+        default=100.0,
+        help=f"trajectory sample rate [Hz], 50 to {MAX_RECORD_HZ:g} (the physics step's rate)",
     )
     ph.add_argument(
         "--kick-table",
         metavar="PATH",
-        help="the robot's kick table (strength per length; default: the one controllers ships)",
+        type=input_file,
+        help="the robot's kick table (default: the one controllers ships)",
     )
     ph.add_argument(
         "--video", action="store_true", help="render each game from the broadcast camera"
@@ -118,38 +162,62 @@ def add_parser(subparsers: Any) -> argparse.ArgumentParser:
         "--runner",
         metavar="RUNNER",
         default="physics",
-        help="physics (default) or synthetic (no physics: analytic ball and walkers, to test the "
+        help="physics, or synthetic (no physics: analytic ball and walkers, to test the "
         "pipeline; every report says so), or module:NAME, a module with play(spec, config)",
     )
     ph.add_argument(
-        "--wall-limit", type=float, help="wall-clock limit per game [s] (error wall_limit)"
+        "--wall-limit",
+        type=real(above=0),
+        help="wall-clock limit per game [s] (past it: error wall_limit; default: none)",
     )
     ph.add_argument(
         "--approach-timeout",
-        type=float,
+        type=real(above=0),
         default=40.0,
-        help="simulated time the kicker may take to reach its kick pose [s] (default 40; "
-        "past it: error controller_timeout)",
+        help="simulated time the kicker may take to reach its kick pose [s] (past it: error "
+        "controller_timeout)",
     )
     ex = p.add_argument_group("execution and output")
-    ex.add_argument("--out", metavar="DIR", help=f"run folder (default ./{DEFAULT_OUT}/)")
+    ex.add_argument(
+        "--out", metavar="DIR", type=output_dir, help=f"run folder (default: ./{DEFAULT_OUT}/)"
+    )
     ex.add_argument(
         "--json", action="store_true", help="print the run's summary as one JSON object"
     )
     ex.add_argument(
-        "--resume", metavar="DIR", help="finish the run in DIR (its saved options are used)"
+        "--resume",
+        metavar="DIR",
+        type=input_dir,
+        help="finish the run in DIR (its saved options are used; default: a new run)",
     )
     ex.add_argument(
-        "--workers", type=int, default=1, help="games in parallel (local processes or Ray CPUs)"
+        "--workers",
+        type=integer(1, MAX_WORKERS),
+        default=None,
+        help=f"games in parallel, local processes or Ray CPUs, at most {MAX_WORKERS} (default: "
+        f"the usable CPUs, {cpus} here, never more than the games left)",
     )
-    ex.add_argument(
-        "--backend", choices=("local", "ray"), default="local", help="local (default) or ray"
-    )
+    ex.add_argument("--backend", choices=("local", "ray"), default="local", help="where to play")
     ex.add_argument(
         "--ray-address", metavar="ADDR", help="Ray cluster address (default: start a local one)"
     )
     p.set_defaults(func=run)
     return p
+
+
+#: (option, dest) of the choices a --resume run takes from its run.json instead.
+_SELECTION_OPTIONS = (
+    ("SCENARIO", "scenarios"),
+    ("--quick", "quick"),
+    ("--layouts", "layouts"),
+    ("--games", "games"),
+    ("--kick-lengths", "kick_lengths"),
+    ("--strategies", "strategies"),
+    ("--expert-table", "expert_table"),
+    ("--ball-model", "ball_model"),
+    ("--kick-table", "kick_table"),
+    ("--out", "out"),
+)
 
 
 def _csv(text: str, name: str) -> list[str]:
@@ -159,7 +227,7 @@ def _csv(text: str, name: str) -> list[str]:
     return values
 
 
-def _compare_models(paths: list[str]) -> tuple[tuple[str, dict[str, Any]], ...]:
+def _compare_models(paths: list[Path]) -> tuple[tuple[str, dict[str, Any]], ...]:
     from kickplan.timing import models_from_calibration
 
     out: list[tuple[str, dict[str, Any]]] = []
@@ -170,7 +238,7 @@ def _compare_models(paths: list[str]) -> tuple[tuple[str, dict[str, Any]], ...]:
             raise InvalidInput("--compare-model", f"cannot read {path} ({exc.strerror})") from None
         except json.JSONDecodeError as exc:
             raise InvalidInput("--compare-model", f"{path} is not JSON ({exc.msg})") from None
-        models = models_from_calibration(d, source=path)
+        models = models_from_calibration(d, source=str(path))
         if not models:
             raise InvalidInput("--compare-model", f"{path} holds no model the planner can use")
         tag = "" if len(paths) == 1 else f"{k}_"
@@ -182,17 +250,15 @@ def _compare_models(paths: list[str]) -> tuple[tuple[str, dict[str, Any]], ...]:
 def _build(args: argparse.Namespace):
     from kickplan.game.strategies import STRATEGIES
     from kickplan.params import PlannerParams
-    from kickplan.planner import HEURISTICS
     from sim_mujoco.validate.config import ValidateConfig
     from sim_mujoco.validate.games import (
-        DEFAULT_GAMES,
         DEFAULT_LAYOUT_KINDS,
         DEFAULT_STRATEGIES,
         layout_games,
         scenario_games,
     )
 
-    quick = not args.scenarios and (args.quick or not (args.layouts or args.games))
+    quick = not args.scenarios and (args.quick or (args.layouts is None and args.games is None))
     if args.strategies is not None:
         strategies = _csv(args.strategies, "--strategies")
     else:
@@ -202,17 +268,9 @@ def _build(args: argparse.Namespace):
             raise InvalidInput(
                 "--strategies", f"unknown strategy {s!r}; choose {', '.join(STRATEGIES)}"
             )
-    if args.heuristic not in HEURISTICS:
-        raise InvalidInput(
-            "--heuristic", f"unknown heuristic {args.heuristic!r}; choose {', '.join(HEURISTICS)}"
-        )
-    if args.scenarios and (args.layouts or args.games):
+    if args.scenarios and (args.layouts is not None or args.games is not None):
         raise InvalidInput("--layouts", "give scenario files or --layouts/--games, not both")
-    lengths = parse_float_list(args.kick_lengths, "--kick-lengths") if args.kick_lengths else None
-    if lengths:
-        from kickplan.scenario import validate_kick_lengths
-
-        validate_kick_lengths(list(lengths), "--kick-lengths")
+    lengths = args.kick_lengths
     params = resolve_ball_model(args.ball_model, PlannerParams())
     config = ValidateConfig(
         runner=args.runner,
@@ -223,8 +281,8 @@ def _build(args: argparse.Namespace):
         ball_offset=args.ball_offset,
         record_hz=args.record_hz,
         video=args.video,
-        expert_table=args.expert_table,
-        kick_table=args.kick_table,
+        expert_table=_str_or_none(args.expert_table),
+        kick_table=_str_or_none(args.kick_table),
         compare_models=_compare_models(args.compare_model),
         wall_limit=args.wall_limit,
         approach_timeout=args.approach_timeout,
@@ -233,9 +291,10 @@ def _build(args: argparse.Namespace):
     selection: dict[str, Any]
     if args.scenarios:
         specs = scenario_games(args.scenarios, lengths, strategies, args.seed)
+        _check_staging(specs, config)
         selection = {
-            "scenarios": list(args.scenarios),
-            "kick_lengths": lengths,
+            "scenarios": [str(p) for p in args.scenarios],
+            "kick_lengths": None if lengths is None else list(lengths),
             "strategies": strategies,
         }
     else:
@@ -248,7 +307,7 @@ def _build(args: argparse.Namespace):
             )
         else:
             layouts = _csv(args.layouts or "attack", "--layouts")
-            games = args.games if args.games is not None else 3
+            games = args.games if args.games is not None else DEFAULT_GAMES
         kls = lengths or (4.0,)
         specs = layout_games(layouts, games, kls, strategies, args.seed, config.ball_offset)
         selection = {
@@ -258,16 +317,51 @@ def _build(args: argparse.Namespace):
             "seed": args.seed,
             "strategies": strategies,
         }
-    if args.expert_table and not Path(args.expert_table).exists():
-        raise InvalidInput("--expert-table", f"{args.expert_table} does not exist")
     return specs, config, selection, notes
 
 
-def run(args: argparse.Namespace) -> int:
-    from sim_mujoco.validate.run import RunOptions, finish_run, play_missing, resume_run, start_run
+def _str_or_none(path: Path | None) -> str | None:
+    return None if path is None else str(path)
 
-    if args.workers < 1:
-        raise InvalidInput("--workers", f"must be >= 1, got {args.workers}")
+
+def _check_staging(specs, config) -> None:
+    """Stage each scenario file once, as the physics game will, before the run starts.
+
+    A file the user wrote that cannot be staged (a robot on the ball, two robots
+    overlapping) is input to fix: one line saying why, exit 2, as ``kickplan scene``
+    answers, instead of a run whose every game is ``error/staging``. Generated layouts
+    are not checked here: their staging errors are data of the run, recorded per game.
+    """
+    if config.runner != "physics":
+        return
+    from sim_mujoco.errors import SceneError
+    from sim_mujoco.scene import SceneConfig, build_scene
+
+    staged: set[str] = set()
+    for spec in specs:
+        if spec.origin in staged:
+            continue
+        staged.add(spec.origin)
+        try:
+            build_scene(spec.scenario_value(), SceneConfig(timestep=config.physics_dt))
+        except SceneError as exc:
+            raise SceneError(spec.origin, f"cannot be staged in physics: {exc}") from None
+
+
+def run(args: argparse.Namespace) -> int:
+    from sim_mujoco.validate.run import (
+        RunOptions,
+        finish_run,
+        games_left,
+        play_missing,
+        resume_run,
+        start_run,
+    )
+
+    if args.resume:
+        given = [o for o, v in _SELECTION_OPTIONS if getattr(args, v) not in (None, [], False)]
+        if given:
+            raise InvalidInput("--resume", f"uses the run's saved options; drop {', '.join(given)}")
     if args.backend == "ray":
         try:
             import ray  # noqa: F401
@@ -275,7 +369,8 @@ def run(args: argparse.Namespace) -> int:
             raise InvalidInput(
                 "--backend", "ray is not installed; install the extra: pip install 'kickplan[ray]'"
             ) from None
-    options = RunOptions(args.backend, args.workers, args.ray_address, progress=stderr_is_tty())
+    workers = args.workers if args.workers is not None else usable_cpus()
+    options = RunOptions(args.backend, workers, args.ray_address, progress=stderr_is_tty())
     if args.resume:
         root = Path(args.resume)
         run_rec, specs, config = resume_run(root)
@@ -286,7 +381,13 @@ def run(args: argparse.Namespace) -> int:
         command = "kickplan validate " + " ".join(shlex.quote(a) for a in sys.argv[2:])
         run_rec = start_run(root, specs, config, selection, command.strip(), notes)
     _choose_gl(config)
-    print(f"kickplan validate: {len(specs)} games -> {root}/", file=sys.stderr)
+    left = len(games_left(root, specs))
+    todo = counted(len(specs), "game") if left == len(specs) else f"{left} of {len(specs)} games"
+    print(
+        f"kickplan validate: {todo} to play, {counted(min(workers, max(left, 1)), 'worker')}"
+        f" -> {root}/",
+        file=sys.stderr,
+    )
     try:
         play_missing(root, run_rec, specs, config, options)
     except KeyboardInterrupt:
@@ -304,7 +405,8 @@ def run(args: argparse.Namespace) -> int:
         for s in summary["setups"]:
             print(
                 f"{s['layout']} {s['kick_length']:g} m {s['strategy']}: {label} success "
-                f"{_rate(s['success_rate'])} ({s['games']} games, {s['errors']} errors), "
+                f"{_rate(s['success_rate'])} ({counted(s['games'], 'game')}, "
+                f"{counted(s['errors'], 'error')}), "
                 f"2D {_rate(s['twod_success_rate'])}"
             )
         print(f"report: {root / 'report.md'}")

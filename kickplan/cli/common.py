@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import os
 import sys
 from pathlib import Path
 
@@ -10,7 +11,22 @@ from kickplan.ballmodel import BallModel, load_ball_model
 from kickplan.errors import InvalidInput
 from kickplan.params import PlannerParams
 
-__all__ = ["add_ball_model_option", "resolve_ball_model", "parse_float_list", "stderr_is_tty"]
+__all__ = [
+    "add_ball_model_option",
+    "resolve_ball_model",
+    "parse_float_list",
+    "stderr_is_tty",
+    "usable_cpus",
+    "MAX_GAMES",
+    "MAX_WORKERS",
+]
+
+#: Most layouts of each kind one ``evaluate`` or ``validate`` run takes: 16 setups of
+#: 100,000 layouts already hold 1.6 million games in memory; beyond that a typo (an
+#: extra zero or three) would fill the memory instead of answering.
+MAX_GAMES = 100_000
+#: Most workers of a run: one per core is what pays; thousands would fork-bomb.
+MAX_WORKERS = 256
 
 
 def add_ball_model_option(parser: argparse.ArgumentParser) -> None:
@@ -71,3 +87,12 @@ def parse_float_list(text: str, name: str) -> tuple[float, ...]:
 def stderr_is_tty() -> bool:
     """Progress bars only on a terminal."""
     return sys.stderr.isatty()
+
+
+def usable_cpus() -> int:
+    """The CPUs this process may run on (its affinity mask, which a container or
+    ``taskset`` narrows; ``os.cpu_count`` would count the whole machine)."""
+    try:
+        return max(1, len(os.sched_getaffinity(0)))
+    except AttributeError:  # macOS and Windows have no affinity call
+        return max(1, os.cpu_count() or 1)

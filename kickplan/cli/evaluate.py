@@ -11,6 +11,8 @@ from pathlib import Path
 from typing import Any
 
 from kickplan.cli.common import (
+    MAX_GAMES,
+    MAX_WORKERS,
     add_ball_model_option,
     resolve_ball_model,
     stderr_is_tty,
@@ -20,14 +22,7 @@ from kickplan.errors import InvalidInput
 from kickplan.params import PlannerParams
 from kickplan.wording import counted
 
-__all__ = ["add_parser", "run", "MAX_GAMES", "MAX_WORKERS"]
-
-#: Most layouts of each kind one run takes: 16 setups of 100,000 layouts already
-#: hold 1.6 million games in memory; beyond that a typo (an extra zero or three)
-#: would fill the memory instead of answering.
-MAX_GAMES = 100_000
-#: Most local worker processes (one per core is what pays; thousands would fork-bomb).
-MAX_WORKERS = 256
+__all__ = ["add_parser", "run"]
 
 
 def _names(text: str) -> tuple[str, ...]:

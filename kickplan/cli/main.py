@@ -79,7 +79,14 @@ def build_parser() -> argparse.ArgumentParser:
 def main(argv: Sequence[str] | None = None) -> int:
     """Run the command line; returns the exit code (2 for unusable input)."""
     parser = build_parser()
-    args = parser.parse_args(argv)
+    try:
+        args = parser.parse_args(argv)
+    except SystemExit as exc:
+        # A bad option has had its one line (KickplanParser.error); return its code as
+        # for any other unusable input. --help's exit 0 goes on as argparse's.
+        if exc.code == 2:
+            return 2
+        raise
     # "calibrate ball", not just "calibrate", in messages.
     name = " ".join(filter(None, (args.command, getattr(args, "calibrate_command", None))))
     try:

@@ -139,6 +139,12 @@ def layout_games(
     return out
 
 
+def _scenario_prefix(stem: str) -> str:
+    """``scenario-`` marks a game from a file, unless the file's name says so already
+    (``scenario.json`` gives ``scenario-k4-planning``, not ``scenario-scenario-k4-...``)."""
+    return "" if stem.startswith("scenario") else "scenario-"
+
+
 def scenario_games(
     paths: Sequence[str | Path],
     kick_lengths: Sequence[float] | None,
@@ -160,7 +166,7 @@ def scenario_games(
             d = scen.to_dict()
             d["kick_lengths"] = [float(length)]
             for strategy in strategies:
-                gid = f"scenario-{stem}-{_length_tag(length)}-{strategy}"
+                gid = f"{_scenario_prefix(stem)}{stem}-{_length_tag(length)}-{strategy}"
                 out.append(
                     GameSpec(
                         game_id=gid,

@@ -10,6 +10,7 @@ from pathlib import Path
 from typing import Any
 
 from kickplan.errors import InvalidInput
+from kickplan.wording import counted
 from sim_mujoco.validate.analysis import analyse_run
 from sim_mujoco.validate.backends import run_games
 from sim_mujoco.validate.config import ValidateConfig
@@ -18,7 +19,7 @@ from sim_mujoco.validate.games import GameSpec
 from sim_mujoco.validate.report import write_report
 from sim_mujoco.validate.store import RunStore, dump_json
 
-__all__ = ["RunOptions", "start_run", "resume_run", "finish_run", "RUN_FORMAT"]
+__all__ = ["RunOptions", "start_run", "resume_run", "finish_run", "games_left", "RUN_FORMAT"]
 
 #: Version of run.json's layout (``--resume`` refuses others).
 RUN_FORMAT = 1
@@ -26,7 +27,10 @@ RUN_FORMAT = 1
 
 @dataclass(frozen=True)
 class RunOptions:
-    """How to execute (never part of the results): backend, workers, progress output."""
+    """How to execute (never part of the results): backend, workers, progress output.
+
+    ``workers`` is an upper bound: a run never starts more workers than it has games left.
+    """
 
     backend: str = "local"
     workers: int = 1
@@ -107,6 +111,12 @@ def resume_run(root: Path) -> tuple[dict[str, Any], list[GameSpec], ValidateConf
     return run, load_specs(run), ValidateConfig.from_dict(run["config"])
 
 
+def games_left(root: Path, specs: Sequence[GameSpec]) -> list[GameSpec]:
+    """The games of ``specs`` without a finished record in ``root``."""
+    done = RunStore(root).finished()
+    return [s for s in specs if s.game_id not in done]
+
+
 def play_missing(
     root: Path,
     run: dict[str, Any],
@@ -116,8 +126,7 @@ def play_missing(
 ) -> int:
     """Play the games of ``specs`` without a record in ``root``; returns how many were played."""
     store = RunStore(root)
-    done = store.finished()
-    todo = [s for s in specs if s.game_id not in done]
+    todo = games_left(root, specs)
     bar = _progress(len(specs), len(specs) - len(todo), options.progress)
     tty = options.progress
 
@@ -127,7 +136,7 @@ def play_missing(
         if not tty:
             print(
                 f"kickplan validate: {rec['game']}: {rec['outcome']} ({rec.get('cause')}), "
-                f"{len(rec.get('kicks', []))} kicks",
+                f"{counted(len(rec.get('kicks', [])), 'kick')}",
                 file=sys.stderr,
             )
 
@@ -137,7 +146,7 @@ def play_missing(
             config,
             on_done,
             backend=options.backend,
-            workers=options.workers,
+            workers=max(1, min(options.workers, len(todo))),
             ray_address=options.ray_address,
         )
     finally:
