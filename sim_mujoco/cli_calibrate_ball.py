@@ -15,9 +15,16 @@ import math
 import sys
 from pathlib import Path
 
+from kickplan.cli.values import SEED, input_dir, integer, output_dir, real
+
 __all__ = ["add_parser", "run"]
 
 DEFAULT_SPEEDS = "0.5,1,1.5,2,2.5,3,3.5,4"
+#: Most launch directions per speed: each is a batch of physics rolls of 5 s.
+MAX_DIRECTIONS = 1000
+#: Fastest launch [m/s]: the defaults end at 4 m/s (a 16 m roll at 0.5 m/s²); 20 m/s
+#: would roll 400 m, far past any field a kick table is for.
+MAX_SPEED = 20.0
 KICK_LENGTHS = (2.0, 4.0)
 
 
@@ -29,55 +36,58 @@ def add_parser(subparsers) -> argparse.ArgumentParser:
     )
     p.add_argument(
         "--out",
-        type=Path,
-        default=Path("ball_calibration"),
+        type=output_dir,
+        default="ball_calibration",
         metavar="DIR",
         help="output folder (default: ./ball_calibration)",
     )
     p.add_argument("--json", action="store_true", help="print the result as one JSON object")
-    p.add_argument("--seed", type=int, default=0, help="seed of the launch directions (default 0)")
+    p.add_argument("--seed", type=SEED, default=0, help="seed of the launch directions (>= 0)")
     p.add_argument(
         "--deceleration",
-        type=float,
+        type=real(above=0),
         default=0.5,
         metavar="A",
-        help="turf rolling deceleration to configure [m/s²] (default 0.5)",
+        help="turf rolling deceleration to configure [m/s²]",
     )
     p.add_argument(
         "--speeds",
+        type=_speeds,
         default=DEFAULT_SPEEDS,
         metavar="V,V,...",
-        help=f"launch speeds [m/s] (default {DEFAULT_SPEEDS})",
+        help=f"launch speeds [m/s], each in (0, {MAX_SPEED:g}]",
     )
     p.add_argument(
         "--directions",
-        type=int,
+        type=integer(1, MAX_DIRECTIONS),
         default=4,
         metavar="N",
-        help="random launch directions per speed (default 4)",
+        help=f"random launch directions per speed, 1 to {MAX_DIRECTIONS}",
     )
-    p.add_argument("--timestep", type=float, default=0.002, help="physics step [s] (default 0.002)")
+    p.add_argument(
+        "--timestep",
+        type=real(above=0, maximum=0.02),
+        default=0.002,
+        help="physics step [s], at most 0.02",
+    )
     p.add_argument(
         "--from",
         dest="from_dir",
-        type=Path,
+        type=input_dir,
         default=None,
         metavar="DIR",
-        help="fit the rolls in DIR/trajectories/*.csv (header t,x,y) instead of simulating",
+        help="fit the rolls in DIR/trajectories/*.csv (header t,x,y) instead of simulating "
+        "(default: simulate)",
     )
     p.set_defaults(func=run)
     return p
 
 
 def _speeds(text: str) -> list[float]:
-    from kickplan.errors import InvalidInput
-
-    try:
-        values = [float(v) for v in text.split(",") if v.strip()]
-    except ValueError:
-        raise InvalidInput("speeds", f"expected comma-separated numbers, got {text!r}") from None
-    if not values or any(not (math.isfinite(v) and v > 0) for v in values):
-        raise InvalidInput("speeds", f"every launch speed must be > 0 m/s, got {text!r}")
+    speed = real(above=0, maximum=MAX_SPEED)
+    values = [speed(v) for v in text.split(",") if v.strip()]
+    if not values:
+        raise argparse.ArgumentTypeError(f"expected comma-separated speeds [m/s], got {text!r}")
     return values
 
 
@@ -181,11 +191,7 @@ def _simulate(args, progress):
     from sim_mujoco.turf import TurfConfig
 
     turf = TurfConfig(deceleration=args.deceleration)
-    speeds = _speeds(args.speeds)
-    if args.directions < 1:
-        from kickplan.errors import InvalidInput
-
-        raise InvalidInput("directions", f"must be >= 1, got {args.directions}")
+    speeds = args.speeds
     rng = np.random.default_rng(args.seed)
     directions = [float(a) for a in rng.uniform(-math.pi, math.pi, args.directions)]
     launches = plan_launches(speeds, directions)

@@ -23,7 +23,13 @@ import shlex
 import sys
 from pathlib import Path
 
+from kickplan.cli.values import SEED, input_file, integer, output_dir, real
+
 __all__ = ["add_parser", "run", "DEFAULT_STRENGTHS"]
+
+#: Most kicks per strength and per length: 20 take about 100 s of physics for the
+#: shipped table; a thousand would be hours.
+MAX_TRIALS = 1000
 
 DEFAULT_STRENGTHS = "0.5,0.6,0.7,0.8,0.9,1.0"
 #: Rows of the SPEC section 6 report, in printing order.
@@ -53,14 +59,12 @@ def add_parser(subparsers) -> argparse.ArgumentParser:
     )
     p.add_argument(
         "--trials",
-        type=int,
+        type=integer(1, MAX_TRIALS),
         default=10,
         metavar="N",
-        help="kicks per strength and per wanted length (default 10)",
+        help=f"kicks per strength and per wanted length, 1 to {MAX_TRIALS}",
     )
-    p.add_argument(
-        "--seed", type=int, default=1, help="seed of the ball placement errors (default 1)"
-    )
+    p.add_argument("--seed", type=SEED, default=1, help="seed of the ball placement errors (>= 0)")
     p.add_argument(
         "--strengths",
         default=DEFAULT_STRENGTHS,
@@ -69,38 +73,37 @@ def add_parser(subparsers) -> argparse.ArgumentParser:
     )
     p.add_argument(
         "--placement-noise",
-        type=float,
+        type=real(minimum=0, maximum=0.05),
         default=0.01,
         metavar="M",
-        help="ball placement error, uniform within ±M [m] per axis (default 0.01)",
+        help="ball placement error, uniform within ±M [m] per axis, at most 0.05",
     )
-    p.add_argument(
-        "--side", choices=("right", "left"), default="right", help="kicking foot (default right)"
-    )
+    p.add_argument("--side", choices=("right", "left"), default="right", help="kicking foot")
     p.add_argument(
         "--deceleration",
-        type=float,
+        type=real(above=0),
         default=0.5,
         metavar="A",
-        help="turf rolling deceleration [m/s²] (default 0.5)",
+        help="turf rolling deceleration [m/s²]",
     )
     p.add_argument(
         "--timestep",
-        type=float,
+        type=real(above=0, maximum=0.02),
         default=None,
-        help="physics step [s] (default: the robot model's, 0.002)",
+        help="physics step [s], at most 0.02 (default: the robot model's, 0.002)",
     )
     p.add_argument(
         "--table",
-        type=Path,
+        type=input_file,
         default=None,
         metavar="PATH",
-        help="check the --length kicks with this existing table instead of measuring one",
+        help="check the --length kicks with this existing table instead of measuring one "
+        "(default: measure)",
     )
     p.add_argument(
         "--out",
-        type=Path,
-        default=Path("kick_calibration"),
+        type=output_dir,
+        default="kick_calibration",
         metavar="DIR",
         help="output folder for kick_table.json and kick_trials.csv (default ./kick_calibration)",
     )
@@ -132,20 +135,12 @@ def _numbers(text: str, field: str, lo: float, hi: float) -> list[float]:
 def _check_args(args) -> tuple[list[float], list[float] | None]:
     from kickplan.errors import InvalidInput
 
-    lengths = _numbers(args.length, "length", 0.01, 20.0)
-    if args.trials < 1:
-        raise InvalidInput("trials", f"must be >= 1, got {args.trials}")
-    if not (math.isfinite(args.placement_noise) and 0.0 <= args.placement_noise <= 0.05):
-        raise InvalidInput(
-            "placement-noise", f"must lie in [0, 0.05] m, got {args.placement_noise}"
-        )
-    if not (math.isfinite(args.deceleration) and args.deceleration > 0):
-        raise InvalidInput("deceleration", f"must be > 0 m/s², got {args.deceleration}")
+    lengths = _numbers(args.length, "--length", 0.01, 20.0)
     strengths = None
     if args.table is None:
-        strengths = sorted(set(_numbers(args.strengths, "strengths", 0.5, 1.0)))
+        strengths = sorted(set(_numbers(args.strengths, "--strengths", 0.5, 1.0)))
         if len(strengths) < 2:
-            raise InvalidInput("strengths", "a kick table needs at least two strengths")
+            raise InvalidInput("--strengths", "a kick table needs at least two strengths")
     return lengths, strengths
 
 

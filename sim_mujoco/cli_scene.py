@@ -12,10 +12,15 @@ from __future__ import annotations
 
 import argparse
 import json
-import math
-from pathlib import Path
 
-__all__ = ["add_parser", "run"]
+from kickplan.cli.values import input_file, output_file, output_file_named, real
+
+__all__ = ["add_parser", "run", "MAX_DURATION", "MAX_FPS"]
+
+#: Longest video [s] and highest frame rate: each frame is a render, so a typo there
+#: (an extra zero or three) would mean hours of rendering rather than an answer.
+MAX_DURATION = 600.0
+MAX_FPS = 240.0
 
 
 def add_parser(subparsers) -> argparse.ArgumentParser:
@@ -24,52 +29,70 @@ def add_parser(subparsers) -> argparse.ArgumentParser:
         help="write a MuJoCo scene (MJCF) of a scenario; optionally render a frame or a video",
         description=__doc__.split("\n\n")[0],
     )
-    p.add_argument("scenario", type=Path, help="scenario JSON (SPEC section 4)")
+    p.add_argument("scenario", type=input_file, help="scenario JSON file")
     p.add_argument(
-        "--out", type=Path, required=True, metavar="SCENE.xml", help="MJCF file to write"
+        "--out", type=output_file, required=True, metavar="SCENE.xml", help="MJCF file to write"
     )
     p.add_argument(
-        "--frame", type=Path, default=None, metavar="OUT.png", help="render the staged scene"
+        "--frame",
+        type=output_file_named(".png"),
+        default=None,
+        metavar="OUT.png",
+        help="render the staged scene to this PNG (default: no picture)",
     )
     p.add_argument(
         "--video",
-        type=Path,
+        type=output_file_named(".mp4", ".gif"),
         default=None,
         metavar="OUT.mp4",
-        help="render a video (.mp4 or .gif) of --duration seconds",
+        help="render a video (.mp4 or .gif) of --duration seconds (default: no video)",
     )
     p.add_argument(
         "--camera",
         choices=("broadcast", "top"),
         default="broadcast",
-        help="camera for --frame/--video (default broadcast)",
+        help="camera for --frame/--video",
     )
-    p.add_argument("--duration", type=float, default=3.0, help="video length [s] (default 3)")
-    p.add_argument("--fps", type=float, default=30.0, help="video frame rate (default 30)")
     p.add_argument(
-        "--size", default="1280x720", metavar="WxH", help="image size (default 1280x720)"
+        "--duration",
+        type=real(above=0, maximum=MAX_DURATION),
+        default=3.0,
+        help=f"video length [s], at most {MAX_DURATION:g}",
+    )
+    p.add_argument(
+        "--fps",
+        type=real(above=0, maximum=MAX_FPS),
+        default=30.0,
+        help=f"video frame rate [1/s], at most {MAX_FPS:g}",
+    )
+    p.add_argument(
+        "--size",
+        type=_size,
+        default="1280x720",
+        metavar="WxH",
+        help="image size [pixels], each side 16 to 4096",
     )
     p.add_argument(
         "--deceleration",
-        type=float,
+        type=real(above=0),
         default=0.5,
         metavar="A",
-        help="rolling deceleration of the ball on the turf [m/s²] (default 0.5)",
+        help="rolling deceleration of the ball on the turf [m/s²]",
     )
     p.add_argument(
         "--ball-velocity",
-        type=float,
+        type=real(),
         nargs=2,
         default=None,
         metavar=("VX", "VY"),
-        help="launch the ball at this velocity [m/s] at t=0 of the video",
+        help="launch the ball at this velocity [m/s] at t=0 of the video (default: at rest)",
     )
     p.add_argument(
         "--robot-model",
-        type=Path,
+        type=input_file,
         default=None,
         metavar="FILE",
-        help="robot MJCF instead of the shipped kid-size robot",
+        help="robot MJCF instead of the shipped kid-size robot (default: the shipped one)",
     )
     p.add_argument("--json", action="store_true", help="print a JSON summary of the scene")
     p.set_defaults(func=run)
@@ -77,32 +100,23 @@ def add_parser(subparsers) -> argparse.ArgumentParser:
 
 
 def _size(text: str) -> tuple[int, int]:
-    from kickplan.errors import InvalidInput
-
     try:
         w, h = (int(v) for v in text.lower().split("x"))
     except ValueError:
-        raise InvalidInput("size", f"expected WIDTHxHEIGHT, got {text!r}") from None
+        raise argparse.ArgumentTypeError(f"expected WIDTHxHEIGHT, got {text!r}") from None
     if not (16 <= w <= 4096 and 16 <= h <= 4096):
-        raise InvalidInput("size", f"width and height must be in [16, 4096], got {text!r}")
+        raise argparse.ArgumentTypeError(f"width and height must be in [16, 4096], got {text!r}")
     return w, h
 
 
 def run(args) -> int:
-    from kickplan.errors import InvalidInput
     from kickplan.scenario import load_scenario
     from sim_mujoco.render import select_gl_backend
 
     rendering = args.frame is not None or args.video is not None
     if rendering:
         select_gl_backend()  # before mujoco is imported
-    size = _size(args.size)
-    if not (math.isfinite(args.duration) and args.duration > 0):
-        raise InvalidInput("duration", f"must be > 0 s, got {args.duration!r}")
-    if not (math.isfinite(args.fps) and args.fps > 0):
-        raise InvalidInput("fps", f"must be > 0, got {args.fps!r}")
-    if args.video is not None and args.video.suffix.lower() not in (".mp4", ".gif"):
-        raise InvalidInput("video", f"{args.video}: use a .mp4 or .gif file name")
+    size = args.size
 
     from sim_mujoco.scene import SceneConfig, build_scene
     from sim_mujoco.turf import TurfConfig

@@ -73,8 +73,10 @@ def test_from_dir_without_trajectories_is_an_input_error(tmp_path, capsys):
 @pytest.mark.parametrize(
     ("args", "message"),
     [
-        (["--deceleration", "0"], "deceleration: must be > 0 m/s², got 0.0"),
-        (["--speeds", "1,-2"], "speeds: every launch speed must be > 0 m/s, got '1,-2'"),
+        (["--deceleration", "0"], "--deceleration: must be > 0, got 0"),
+        (["--speeds", "1,-2"], "--speeds: must be > 0, got -2"),
+        (["--speeds", "1,50"], "--speeds: must be <= 20, got 50"),
+        (["--directions", "0"], "--directions: must be >= 1, got 0"),
     ],
 )
 def test_bad_options_exit_2(tmp_path, capsys, args, message):

@@ -91,8 +91,9 @@ def test_a_length_outside_the_table_is_one_line_and_exit_2(tmp_path, capsys) -> 
         (["--length", "two"], "length: expected comma-separated numbers"),
         (["--strengths", "0.2,1.0"], "strengths: every value must lie in [0.5, 1]"),
         (["--strengths", "1.0"], "strengths: a kick table needs at least two strengths"),
-        (["--placement-noise", "0.5"], "placement-noise: must lie in [0, 0.05] m"),
-        (["--timestep", "0.5"], "timestep: must be in (0, 0.02] s"),
+        (["--placement-noise", "0.5"], "--placement-noise: must be <= 0.05, got 0.5"),
+        (["--timestep", "0.5"], "--timestep: must be <= 0.02, got 0.5"),
+        (["--trials", "5000"], "--trials: must be <= 1000, got 5000"),
     ],
 )
 def test_bad_options_are_one_line_errors(argv, message, tmp_path, capsys) -> None:
@@ -105,4 +106,4 @@ def test_bad_options_are_one_line_errors(argv, message, tmp_path, capsys) -> Non
 def test_a_missing_table_file_is_a_clear_error(tmp_path, capsys) -> None:
     code, _ = _run(["--table", str(tmp_path / "none.json"), "--out", str(tmp_path)])
     assert code == 2
-    assert "cannot read kick table" in capsys.readouterr().err
+    assert "--table: no such file: " in capsys.readouterr().err

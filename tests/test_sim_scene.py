@@ -166,14 +166,14 @@ def test_cli_scene_round_trip(scenario_file, tmp_path, capsys, monkeypatch):
 @pytest.mark.parametrize(
     ("extra", "message"),
     [
-        (["--deceleration", "0"], "kickplan scene: error: deceleration: must be > 0 m/s², got 0.0"),
+        (["--deceleration", "0"], "kickplan scene: error: --deceleration: must be > 0, got 0"),
         (
             ["--robot-model", "/nonexistent/robot.xml"],
-            "kickplan scene: error: robot_model: cannot load /nonexistent/robot.xml: no such file",
+            "kickplan scene: error: --robot-model: no such file: /nonexistent/robot.xml",
         ),
         (
             ["--video", "clip.avi"],
-            "kickplan scene: error: video: clip.avi: use a .mp4 or .gif file name",
+            "kickplan scene: error: --video: clip.avi: the file name must end with .mp4 or .gif",
         ),
     ],
 )

@@ -51,7 +51,13 @@ class KickplanParser(argparse.ArgumentParser):
         super().__init__(*args, **kwargs)
 
     def error(self, message: str) -> NoReturn:
-        print(f"{self.prog}: error: {message} (see {self.prog} --help)", file=sys.stderr)
+        # "argument --games: must be >= 1" reads as the run-time errors do ("--games: ...");
+        # the others (an unknown option, a missing one) point to --help.
+        if message.startswith("argument "):
+            message = message.removeprefix("argument ")
+        else:
+            message = f"{message} (see {self.prog} --help)"
+        print(f"{self.prog}: error: {message}", file=sys.stderr)
         sys.exit(2)
 
 
