@@ -84,7 +84,7 @@ def add_parser(subparsers: argparse._SubParsersAction) -> argparse.ArgumentParse
         type=real(minimum=0),
         default=0.0,
         metavar="DEG",
-        help="std of the kick direction error [deg] (default: 0, kicks as planned)",
+        help="std of the kick direction error [deg] (0: kicks as planned)",
     )
     p.add_argument(
         "--kick-length-noise",

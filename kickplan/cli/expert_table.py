@@ -47,14 +47,17 @@ def add_parser(subparsers: argparse._SubParsersAction) -> argparse.ArgumentParse
         help="kick length, in [0.2, 9] m",
     )
     p.add_argument(
-        "--out", metavar="PATH", type=output_file, help="where to write the table (required)"
+        "--out",
+        metavar="PATH",
+        type=output_file,
+        help="where to write the table (required unless --check)",
     )
     p.add_argument(
         "--check",
         metavar="PATH",
         type=input_file,
         help="rebuild PATH from its recorded parameters; exit 1 if the result differs "
-        "(instead of --out)",
+        "(default: build a new table into --out)",
     )
     p.add_argument("--seed", type=SEED, default=d.seed, help="seed of the noise samples (>= 0)")
     p.add_argument(

@@ -27,7 +27,8 @@ class HelpFormatter(argparse.ArgumentDefaultsHelpFormatter):
         text = action.help or ""
         if (
             "default" in text
-            or action.default in (None, False, argparse.SUPPRESS)
+            # identity, not ==: a default of 0 or 0.0 equals False and must be shown
+            or any(action.default is v for v in (None, False, argparse.SUPPRESS))
             or not action.option_strings
         ):
             return text

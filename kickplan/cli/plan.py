@@ -52,7 +52,9 @@ def add_parser(subparsers: Any) -> argparse.ArgumentParser:
     p.add_argument("--heuristic", choices=HEURISTICS, default="paper", help="A* heuristic")
     p.add_argument("--json", action="store_true", help="print one JSON object per plan")
     p.add_argument(
-        "--batch", metavar="FILE.jsonl", help="plan one scenario per line ('-' for stdin)"
+        "--batch",
+        metavar="FILE.jsonl",
+        help="plan one scenario per line ('-' for stdin; default: one SCENARIO)",
     )
     p.add_argument(
         "--plot",

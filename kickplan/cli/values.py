@@ -193,11 +193,15 @@ def output_file_named(*suffixes: str) -> Callable[[str], Path]:
         path = output_file(text)
         if path.suffix.lower() not in suffixes:
             raise argparse.ArgumentTypeError(
-                f"{text}: the file name must end with {' or '.join(suffixes)}"
+                f"{text}: the file name must end with {_either(suffixes)}"
             )
         return path
 
     return parse
+
+
+def _either(words: tuple[str, ...]) -> str:
+    return words[0] if len(words) == 1 else f"{', '.join(words[:-1])} or {words[-1]}"
 
 
 #: A picture matplotlib writes, its format named by the suffix.
