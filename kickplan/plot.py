@@ -20,6 +20,7 @@ from kickplan.grid import Grid  # noqa: E402
 from kickplan.plan import Plan  # noqa: E402
 from kickplan.rings import kick_rings  # noqa: E402
 from kickplan.scenario import Scenario  # noqa: E402
+from kickplan.wording import counted  # noqa: E402
 
 __all__ = ["draw_field", "draw_robots", "draw_plan", "plot_plan", "COLOURS"]
 
@@ -203,7 +204,9 @@ def plot_plan(scenario: Scenario, plan: Plan, out: str | Path, title: str | None
     if title is None:
         lengths = ", ".join(f"{k:g}" for k in scenario.kick_lengths)
         status = (
-            f"{len(plan.kicks)} kicks, cost {plan.cost:.2f} s" if plan.ok else "no path to the goal"
+            f"{counted(len(plan.kicks), 'kick')}, cost {plan.cost:.2f} s"
+            if plan.ok
+            else "no path to the goal"
         )
         title = f"kickplan: {status} (kick length {lengths} m, heuristic {plan.heuristic})"
     ax.set_title(title)

@@ -15,6 +15,7 @@ from kickplan.game.evaluation import EvalConfig, game_rng
 from kickplan.game.expert_table import ExpertTable
 from kickplan.game.simulator import Game, GameState, KickOutcome
 from kickplan.game.strategies import make_policy
+from kickplan.wording import counted
 
 __all__ = [
     "table_markdown",
@@ -253,7 +254,8 @@ def _draw_game(
     ax.set_yticks([])
     res = game.result()
     ax.set_title(
-        f"{title}: {res.outcome} ({res.cause}), {res.time_s:.1f} s, {res.kicks} kicks", fontsize=10
+        f"{title}: {res.outcome} ({res.cause}), {res.time_s:.1f} s, {counted(res.kicks, 'kick')}",
+        fontsize=10,
     )
 
 
