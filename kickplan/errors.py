@@ -5,7 +5,7 @@ from __future__ import annotations
 __all__ = ["KickplanError", "InvalidInput", "InvalidScenario", "BallModelError"]
 
 
-def _restore(cls: type, args: tuple, state: dict) -> KickplanError:
+def _restore(cls: type[KickplanError], args: tuple, state: dict) -> KickplanError:
     exc = cls.__new__(cls)
     exc.args = args
     exc.__dict__.update(state)
