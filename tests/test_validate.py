@@ -35,7 +35,10 @@ def _strip(rec):
 
 def _run(tmp_path, *extra, out="run"):
     d = tmp_path / out
-    code = main(["validate", "--runner", "synthetic", "--out", str(d), "--seed", "5", *extra])
+    # One worker: the synthetic games play in this process (the default, one worker per
+    # usable CPU, would spawn a process pool for games that take milliseconds).
+    argv = ["validate", "--runner", "synthetic", "--out", str(d), "--seed", "5", "--workers", "1"]
+    code = main([*argv, *extra])
     return code, d
 
 

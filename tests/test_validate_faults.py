@@ -45,17 +45,27 @@ def _spec(scenario: dict, game_id: str = "scenario-fault-k2-planning") -> GameSp
     )
 
 
-def test_a_scenario_that_cannot_be_staged_is_recorded(tmp_path, capsys):
+def test_a_game_that_cannot_be_staged_is_recorded():
+    # What a generated layout with a robot on the ball gives: a record, the run goes on.
+    rec = execute_game(_spec(ROBOT_ON_BALL), ValidateConfig()).record
+    assert rec["outcome"] == "error" and rec["cause"] == "staging"
+    assert "ball" in rec["error"]
+    # The 2D twin still played the layout (it has no bodies to overlap).
+    assert rec["twod"]["outcome"] in {"goal", "interception", "out", "timeout", "no_path"}
+
+
+def test_a_scenario_file_that_cannot_be_staged_is_one_line_and_exit_2(tmp_path, capsys):
+    # A file the user gave is input to fix: said before the run, nothing written.
     scen = tmp_path / "robot_on_ball.json"
     scen.write_text(json.dumps(ROBOT_ON_BALL))
     out = tmp_path / "run"
-    assert main(["validate", str(scen), "--out", str(out)]) == 0
-    (game,) = json.loads((out / "results.json").read_text())["games"]
-    assert game["outcome"] == "error" and game["cause"] == "staging"
-    assert "ball" in game["error"]
-    # The 2D twin still played the layout (it has no bodies to overlap).
-    assert game["twod"]["outcome"] in {"goal", "interception", "out", "timeout", "no_path"}
-    assert "staging" in (out / "report.md").read_text()
+    assert main(["validate", str(scen), "--out", str(out)]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and err[0].startswith(
+        f"kickplan validate: error: {scen}: cannot be staged in physics: teammates[0]: "
+    ), err
+    assert "overlaps the ball" in err[0]
+    assert not out.exists()
 
 
 def test_a_controller_timeout_is_recorded():
