@@ -15,7 +15,7 @@ import math
 import sys
 from pathlib import Path
 
-from kickplan.cli.values import SEED, input_dir, integer, output_dir, real
+from kickplan.cli.values import SEED, input_dir, integer, listed, output_dir, real
 
 __all__ = ["add_parser", "run"]
 
@@ -52,7 +52,7 @@ def add_parser(subparsers) -> argparse.ArgumentParser:
     )
     p.add_argument(
         "--speeds",
-        type=_speeds,
+        type=listed(real(above=0, maximum=MAX_SPEED), "speeds [m/s]"),
         default=DEFAULT_SPEEDS,
         metavar="V,V,...",
         help=f"launch speeds [m/s], each in (0, {MAX_SPEED:g}]",
@@ -81,14 +81,6 @@ def add_parser(subparsers) -> argparse.ArgumentParser:
     )
     p.set_defaults(func=run)
     return p
-
-
-def _speeds(text: str) -> list[float]:
-    speed = real(above=0, maximum=MAX_SPEED)
-    values = [speed(v) for v in text.split(",") if v.strip()]
-    if not values:
-        raise argparse.ArgumentTypeError(f"expected comma-separated speeds [m/s], got {text!r}")
-    return values
 
 
 #: A recorded roll counts as having come to rest when its last ``REST_WINDOW`` [s]

@@ -14,7 +14,6 @@ from kickplan.params import PlannerParams
 __all__ = [
     "add_ball_model_option",
     "resolve_ball_model",
-    "parse_float_list",
     "stderr_is_tty",
     "usable_cpus",
     "MAX_GAMES",
@@ -71,17 +70,6 @@ def resolve_ball_model(value: str | None, params: PlannerParams) -> PlannerParam
             "--ball-model", f"{value!r} is neither 'constant', 'deceleration' nor an existing file"
         )
     return params.with_ball_model(load_ball_model(value))
-
-
-def parse_float_list(text: str, name: str) -> tuple[float, ...]:
-    """``"2,4"`` → ``(2.0, 4.0)``, with a one-line error naming ``name``."""
-    try:
-        values = tuple(float(v) for v in text.split(",") if v.strip())
-    except ValueError:
-        raise InvalidInput(name, f"expected comma-separated numbers, got {text!r}") from None
-    if not values:
-        raise InvalidInput(name, "expected at least one number")
-    return values
 
 
 def stderr_is_tty() -> bool:

@@ -31,6 +31,7 @@ __all__ = [
     "SEED",
     "kick_length",
     "kick_lengths",
+    "listed",
     "input_file",
     "input_dir",
     "output_file",
@@ -110,12 +111,21 @@ def kick_length(text: str) -> float:
     return value
 
 
-def kick_lengths(text: str) -> tuple[float, ...]:
-    """``"2,4"`` -> ``(2.0, 4.0)``, in the order given, each a valid kick length."""
-    values = tuple(kick_length(v) for v in text.split(",") if v.strip())
-    if not values:
-        raise argparse.ArgumentTypeError("expected comma-separated kick lengths [m]")
-    return values
+def listed(item: Callable[[str], float], what: str) -> Callable[[str], tuple[float, ...]]:
+    """``"2,4"`` -> ``(2.0, 4.0)``: comma-separated values, in the order given, each
+    checked by ``item``; ``what`` names them in the error for an empty list."""
+
+    def parse(text: str) -> tuple[float, ...]:
+        values = tuple(item(v) for v in text.split(",") if v.strip())
+        if not values:
+            raise argparse.ArgumentTypeError(f"expected comma-separated {what}, got {text!r}")
+        return values
+
+    return parse
+
+
+#: ``--kick-lengths 2,4``: each a valid kick length.
+kick_lengths = listed(kick_length, "kick lengths [m]")
 
 
 def _first_existing(path: Path) -> Path:
