@@ -147,7 +147,7 @@ def add_parser(subparsers: Any) -> argparse.ArgumentParser:
         "--record-hz",
         type=real(minimum=50, maximum=MAX_RECORD_HZ),
         default=100.0,
-        help=f"trajectory sample rate [Hz], 50 to {MAX_RECORD_HZ:g} (the physics step's rate)",
+        help=f"trajectory sample rate [Hz], 50 to {MAX_RECORD_HZ:g} (500: every 2 ms physics step)",
     )
     ph.add_argument(
         "--kick-table",
