@@ -19,8 +19,8 @@ class HelpFormatter(argparse.ArgumentDefaultsHelpFormatter):
     argparse's own defaults formatter appends ``(default: %(default)s)`` to every
     option; here it is left out where the help already states its default (many say
     what ``None`` means: "default: the shipped table") and for flags, whose default
-    is always "off". A description or epilog with line breaks (examples, a
-    docstring paragraph) is printed as written; one without is wrapped.
+    is always "off". In a description or epilog, a paragraph with line breaks
+    (examples, a docstring paragraph) is printed as written; one without is wrapped.
     """
 
     def _get_help_string(self, action: argparse.Action) -> str:
@@ -35,9 +35,13 @@ class HelpFormatter(argparse.ArgumentDefaultsHelpFormatter):
         return text + " (default: %(default)s)"
 
     def _fill_text(self, text: str, width: int, indent: str) -> str:
-        if "\n" in text:
-            return "".join(indent + line for line in text.splitlines(keepends=True))
-        return super()._fill_text(text, width, indent)
+        paragraphs = text.strip("\n").split("\n\n")
+        return "\n\n".join(
+            "\n".join(indent + line for line in par.splitlines())
+            if "\n" in par
+            else super(HelpFormatter, self)._fill_text(par, width, indent)
+            for par in paragraphs
+        )
 
 
 class KickplanParser(argparse.ArgumentParser):
@@ -64,9 +68,6 @@ class KickplanParser(argparse.ArgumentParser):
 
 def with_formats_reference(parser: argparse.ArgumentParser) -> argparse.ArgumentParser:
     """Append the pointer to the formats reference to ``parser``'s epilog."""
-    parser.epilog = (
-        f"{parser.epilog.rstrip()}\n\n{FORMATS_REFERENCE}\n"
-        if parser.epilog
-        else (FORMATS_REFERENCE)
-    )
+    parts = [parser.epilog.rstrip(), FORMATS_REFERENCE] if parser.epilog else [FORMATS_REFERENCE]
+    parser.epilog = "\n\n".join(parts)
     return parser
