@@ -377,7 +377,7 @@ def run(args: argparse.Namespace) -> int:
     else:
         specs, config, selection, notes = _build(args)
         _choose_gl(config)
-        root = Path(args.out or DEFAULT_OUT)
+        root = args.out if args.out is not None else _default_out()
         command = "kickplan validate " + " ".join(shlex.quote(a) for a in sys.argv[2:])
         run_rec = start_run(root, specs, config, selection, command.strip(), notes)
     _choose_gl(config)
@@ -411,6 +411,15 @@ def run(args: argparse.Namespace) -> int:
             )
         print(f"report: {root / 'report.md'}")
     return 0
+
+
+def _default_out() -> Path:
+    """``./kickplan-validate``, checked as a given ``--out`` is while parsing (a default
+    there would be checked on ``--resume`` too, where no folder is created)."""
+    try:
+        return output_dir(DEFAULT_OUT)
+    except argparse.ArgumentTypeError as exc:
+        raise InvalidInput("--out", str(exc)) from None
 
 
 def _choose_gl(config) -> None:

@@ -388,3 +388,13 @@ def test_scenario_game_ids_say_scenario_once(tmp_path):
         "scenario-k4-planning",
         "scenario-robot-on-ball-k4-planning",
     ]
+
+
+@PROC
+def test_validate_default_folder_in_an_unwritable_working_folder(capsys, monkeypatch):
+    monkeypatch.chdir("/proc")
+    argv = ["validate", "--runner", "synthetic", "--layouts", "attack", "--games", "1"]
+    assert main(argv) == 2
+    out, err = capsys.readouterr()
+    assert out == ""
+    _one_line(err, "validate", "--out: cannot write kickplan-validate: /proc does not take")
