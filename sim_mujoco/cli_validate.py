@@ -334,6 +334,9 @@ def _check_staging(specs, config) -> None:
     """
     if config.runner != "physics":
         return
+    # Staging imports mujoco, which reads MUJOCO_GL once: with --video, the headless
+    # platform the game processes inherit must be chosen first.
+    _choose_gl(config)
     from sim_mujoco.errors import SceneError
     from sim_mujoco.scene import SceneConfig, build_scene
 
