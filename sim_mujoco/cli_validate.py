@@ -201,23 +201,22 @@ def add_parser(subparsers: Any) -> argparse.ArgumentParser:
     ex.add_argument(
         "--ray-address", metavar="ADDR", help="Ray cluster address (default: start a local one)"
     )
-    p.set_defaults(func=run)
+    p.set_defaults(func=run, saved_settings=_saved_settings(p))
     return p
 
 
-#: (option, dest) of the choices a --resume run takes from its run.json instead.
-_SELECTION_OPTIONS = (
-    ("SCENARIO", "scenarios"),
-    ("--quick", "quick"),
-    ("--layouts", "layouts"),
-    ("--games", "games"),
-    ("--kick-lengths", "kick_lengths"),
-    ("--strategies", "strategies"),
-    ("--expert-table", "expert_table"),
-    ("--ball-model", "ball_model"),
-    ("--kick-table", "kick_table"),
-    ("--out", "out"),
-)
+#: Options that say how to execute, not what to play: the only ones --resume takes
+#: (a resumed run plays what its run.json holds, with the settings saved there).
+_EXECUTION_OPTIONS = ("help", "resume", "workers", "backend", "ray_address", "json", "func")
+
+
+def _saved_settings(parser: argparse.ArgumentParser) -> dict[str, tuple[str, Any]]:
+    """dest -> (option as written, default) of every option a resumed run takes from run.json."""
+    return {
+        a.dest: ((a.option_strings or [a.metavar or a.dest])[0], a.default)
+        for a in parser._actions
+        if a.dest not in _EXECUTION_OPTIONS
+    }
 
 
 def _csv(text: str, name: str) -> list[str]:
@@ -362,7 +361,13 @@ def run(args: argparse.Namespace) -> int:
     )
 
     if args.resume:
-        given = [o for o, v in _SELECTION_OPTIONS if getattr(args, v) not in (None, [], False)]
+        # An option given with --resume would be silently ignored: say so instead.
+        # (A positional SCENARIO list not given parses as [], its default None.)
+        given = [
+            o
+            for d, (o, default) in args.saved_settings.items()
+            if getattr(args, d) not in (default, [])
+        ]
         if given:
             raise InvalidInput("--resume", f"uses the run's saved options; drop {', '.join(given)}")
     if args.backend == "ray":

@@ -261,6 +261,11 @@ def test_errors_found_after_parsing_write_nothing(workdir, capsys):
             "--resume: uses the run's saved options; drop --layouts, --games",
         ),
         (
+            ["validate", "--resume", "adir", "--time-cap", "60", "--workers", "1"],
+            "validate",
+            "--resume: uses the run's saved options; drop --time-cap",
+        ),
+        (
             ["validate", "ok.json", "--games", "2"],
             "validate",
             "--layouts: give scenario files or --layouts/--games, not both",
