@@ -213,7 +213,7 @@ _EXECUTION_OPTIONS = ("help", "resume", "workers", "backend", "ray_address", "js
 def _saved_settings(parser: argparse.ArgumentParser) -> dict[str, tuple[str, Any]]:
     """dest -> (option as written, default) of every option a resumed run takes from run.json."""
     return {
-        a.dest: ((a.option_strings or [a.metavar or a.dest])[0], a.default)
+        a.dest: (a.option_strings[0] if a.option_strings else str(a.metavar), a.default)
         for a in parser._actions
         if a.dest not in _EXECUTION_OPTIONS
     }
