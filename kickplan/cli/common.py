@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import os
 import sys
 from pathlib import Path
 
@@ -10,7 +11,21 @@ from kickplan.ballmodel import BallModel, load_ball_model
 from kickplan.errors import InvalidInput
 from kickplan.params import PlannerParams
 
-__all__ = ["add_ball_model_option", "resolve_ball_model", "parse_float_list", "stderr_is_tty"]
+__all__ = [
+    "add_ball_model_option",
+    "resolve_ball_model",
+    "stderr_is_tty",
+    "usable_cpus",
+    "MAX_GAMES",
+    "MAX_WORKERS",
+]
+
+#: Most layouts of each kind one ``evaluate`` or ``validate`` run takes: 16 setups of
+#: 100,000 layouts already hold 1.6 million games in memory; beyond that a typo (an
+#: extra zero or three) would fill the memory instead of answering.
+MAX_GAMES = 100_000
+#: Most workers of a run: one per core is what pays; thousands would fork-bomb.
+MAX_WORKERS = 256
 
 
 def add_ball_model_option(parser: argparse.ArgumentParser) -> None:
@@ -19,12 +34,26 @@ def add_ball_model_option(parser: argparse.ArgumentParser) -> None:
         "--ball-model",
         metavar="MODEL",
         default=None,
+        type=_ball_model_choice,
         help=(
             "ball model for the planner: 'constant' (the paper's constant speed), "
             "'deceleration' (params.deceleration, default 0.5 m/s^2), or a ball_model.json "
             "written by `kickplan calibrate ball` (default: the scenario's params)"
         ),
     )
+
+
+def _ball_model_choice(text: str) -> str:
+    """``--ball-model``'s value, checked while parsing (the file is read later)."""
+    if text in ("constant", "deceleration"):
+        return text
+    if Path(text).is_dir():
+        raise argparse.ArgumentTypeError(f"{text} is a folder, expected a ball_model.json file")
+    if not Path(text).exists():
+        raise argparse.ArgumentTypeError(
+            f"{text!r} is neither 'constant', 'deceleration' nor an existing file"
+        )
+    return text
 
 
 def resolve_ball_model(value: str | None, params: PlannerParams) -> PlannerParams:
@@ -43,17 +72,15 @@ def resolve_ball_model(value: str | None, params: PlannerParams) -> PlannerParam
     return params.with_ball_model(load_ball_model(value))
 
 
-def parse_float_list(text: str, name: str) -> tuple[float, ...]:
-    """``"2,4"`` → ``(2.0, 4.0)``, with a one-line error naming ``name``."""
-    try:
-        values = tuple(float(v) for v in text.split(",") if v.strip())
-    except ValueError:
-        raise InvalidInput(name, f"expected comma-separated numbers, got {text!r}") from None
-    if not values:
-        raise InvalidInput(name, "expected at least one number")
-    return values
-
-
 def stderr_is_tty() -> bool:
     """Progress bars only on a terminal."""
     return sys.stderr.isatty()
+
+
+def usable_cpus() -> int:
+    """The CPUs this process may run on (its affinity mask, which a container or
+    ``taskset`` narrows; ``os.cpu_count`` would count the whole machine)."""
+    try:
+        return max(1, len(os.sched_getaffinity(0)))
+    except AttributeError:  # macOS and Windows have no affinity call
+        return max(1, os.cpu_count() or 1)

@@ -14,11 +14,13 @@ from pathlib import Path
 from typing import Any, TextIO
 
 from kickplan.cli.common import add_ball_model_option, resolve_ball_model
+from kickplan.cli.values import image_file
 from kickplan.data import EXAMPLE_SCENARIO, data_path
 from kickplan.errors import InvalidInput, KickplanError
 from kickplan.plan import Plan
 from kickplan.planner import HEURISTICS, Planner
 from kickplan.scenario import Scenario, load_scenario, parse_scenario_json
+from kickplan.wording import counted
 
 __all__ = ["add_parser", "run", "format_plan", "scenario_json"]
 
@@ -44,7 +46,6 @@ def add_parser(subparsers: Any) -> argparse.ArgumentParser:
             "is Dijkstra."
         ),
         epilog=EXAMPLES,
-        formatter_class=argparse.RawDescriptionHelpFormatter,
     )
     p.add_argument(
         "scenario", nargs="?", help="scenario JSON file (keys: docs/formats.md, section 1)"
@@ -58,17 +59,21 @@ def add_parser(subparsers: Any) -> argparse.ArgumentParser:
         "--print-scenario",
         action="store_true",
         help="print the scenario as JSON, every key with its value (defaults filled in), "
-        "and plan nothing; with --example, a copy of the bundled one to edit",
+        "and plan nothing; alone or with --example, a copy of the bundled one to edit",
     )
-    p.add_argument(
-        "--heuristic", choices=HEURISTICS, default="paper", help="A* heuristic (default: paper)"
-    )
+    p.add_argument("--heuristic", choices=HEURISTICS, default="paper", help="A* heuristic")
     p.add_argument("--json", action="store_true", help="print one JSON object per plan")
     p.add_argument(
-        "--batch", metavar="FILE.jsonl", help="plan one scenario per line ('-' for stdin)"
+        "--batch",
+        metavar="FILE.jsonl",
+        help="plan one scenario per line ('-' for stdin; default: one SCENARIO)",
     )
     p.add_argument(
-        "--plot", metavar="OUT.png", help="draw the field, robots and plan (one scenario)"
+        "--plot",
+        metavar="OUT.png",
+        type=image_file,
+        help="draw the field, robots and plan (one scenario) into this picture "
+        "(.png, .pdf, .svg or .jpg; default: no picture)",
     )
     add_ball_model_option(p)
     p.set_defaults(func=run)
@@ -85,7 +90,7 @@ def format_plan(plan: Plan, scenario: Scenario) -> str:
         return "\n".join(lines)
     kx, ky = scenario.teammates[plan.kicker]
     lines.append(
-        f"plan: {len(plan.kicks)} kick(s), cost {plan.cost:.3f} s "
+        f"plan: {counted(len(plan.kicks), 'kick')}, cost {plan.cost:.3f} s "
         f"(heuristic {plan.heuristic}, ball model {scenario.params.ball_model.kind}, "
         f"expanded {plan.expanded}, {plan.plan_ms:.2f} ms)"
     )
@@ -173,12 +178,14 @@ def _run_batch(args: argparse.Namespace, cache: _PlannerCache) -> int:
                 out.write(json.dumps(plan.to_dict()) + "\n")
             else:
                 status = (
-                    f"cost {plan.cost:.3f} s, {len(plan.kicks)} kicks" if plan.ok else "no path"
+                    f"cost {plan.cost:.3f} s, {counted(len(plan.kicks), 'kick')}"
+                    if plan.ok
+                    else "no path"
                 )
                 out.write(f"line {lineno}: {status}\n")
     out.flush()
     if bad:
-        print(f"kickplan plan: {bad} bad line(s) in {args.batch}", file=sys.stderr)
+        print(f"kickplan plan: {counted(bad, 'bad line')} in {args.batch}", file=sys.stderr)
         return 2
     return 0
 
@@ -191,7 +198,8 @@ def run(args: argparse.Namespace) -> int:
                 "--batch", "takes no SCENARIO, --example, --plot or --print-scenario"
             )
         return _run_batch(args, cache)
-    if args.example:
+    if args.example or (args.print_scenario and not args.scenario):
+        # --print-scenario alone prints the bundled example: the starting point to edit.
         if args.scenario:
             raise InvalidInput("scenario", "give a SCENARIO file or --example, not both")
         path = data_path(EXAMPLE_SCENARIO)
@@ -207,15 +215,19 @@ def run(args: argparse.Namespace) -> int:
         return 0
     scenario = cache.scenario(load_scenario(path))
     plan = cache.plan(scenario)
+    if args.plot:
+        # Drawn before anything is printed, so a picture that cannot be written leaves
+        # one error line and no plan on stdout. matplotlib loads only when asked for.
+        from kickplan.plot import plot_plan
+
+        try:
+            plot_plan(scenario, plan, args.plot)
+        except OSError as exc:
+            raise InvalidInput("--plot", f"cannot write {args.plot} ({exc.strerror})") from None
     if args.json:
         print(json.dumps(plan.to_dict()))
     else:
         print(format_plan(plan, scenario))
-    if args.plot:
-        # matplotlib is imported only when a picture is asked for.
-        from kickplan.plot import plot_plan
-
-        plot_plan(scenario, plan, args.plot)
-        if not args.json:
+        if args.plot:
             print(f"picture: {args.plot}")
     return 0
