@@ -2,10 +2,18 @@
 
 from __future__ import annotations
 
+import numpy as np
 import pytest
 
 from controllers import KickConfig, KickController, Observation
-from controllers.calibration import BallSpec, kick_trial
+from controllers.calibration import (
+    ROBOT_NQ,
+    ROBOT_NV,
+    BallSpec,
+    kick_trial,
+    make_pitch,
+    walk_ready_qpos,
+)
 from controllers.kick_table import KickTable
 
 pytestmark = pytest.mark.physics
@@ -37,9 +45,31 @@ def test_kick_converges_at_a_smaller_timestep() -> None:
     assert fine.distance == pytest.approx(coarse.distance, rel=0.1)
 
 
-def test_ball_rolling_friction_gives_the_configured_deceleration() -> None:
-    ball = BallSpec()
-    assert 0.6 * ball.rolling_friction * 9.81 / ball.radius == pytest.approx(0.5)
+@pytest.mark.parametrize("deceleration", [0.5, 0.8])
+def test_ball_rolling_friction_gives_the_configured_deceleration(deceleration: float) -> None:
+    """The kick trials' pitch: a ball launched rolling slows at the configured rate in
+    MuJoCo (measured from its speed, so a wrong rolling-friction formula fails here)."""
+    import mujoco
+
+    ball = BallSpec(deceleration=deceleration)
+    # The ball 2 m in front of the standing robot, rolling away from it along +x.
+    model = make_pitch((2.0, 0.0), ball)
+    data = mujoco.MjData(model)
+    qpos0 = walk_ready_qpos()
+    data.qpos[:ROBOT_NQ] = qpos0
+    data.ctrl[:] = qpos0[7:]
+    data.qpos[ROBOT_NQ : ROBOT_NQ + 7] = [2.0, 0.0, ball.radius, 1.0, 0.0, 0.0, 0.0]
+    v0 = 2.0
+    data.qvel[ROBOT_NV : ROBOT_NV + 6] = [v0, 0.0, 0.0, 0.0, v0 / ball.radius, 0.0]
+    mujoco.mj_forward(model, data)
+    times, speeds = [], []
+    while data.time < 1.5:
+        mujoco.mj_step(model, data, nstep=10)
+        times.append(data.time)
+        speeds.append(float(np.linalg.norm(data.qvel[ROBOT_NV : ROBOT_NV + 2])))
+    slope = np.polyfit(times, speeds, 1)[0]
+    assert min(speeds) > 0.5  # still rolling: the fit is over the rolling phase only
+    assert -slope == pytest.approx(deceleration, rel=0.03)
 
 
 def test_kick_rejects_bad_arguments() -> None:

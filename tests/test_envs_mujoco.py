@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import math
 import warnings
 
 import gymnasium as gym
@@ -24,6 +23,10 @@ from sim_mujoco import gym_env  # noqa: F401  (at collection: picks MUJOCO_GL be
 #: Our robot 0.3 m behind the ball, 1.9 m from the goal mouth, nobody in the way
 #: (the layout of tests/test_validate_physics.py's one-kick goal).
 ONE_KICK_GOAL = Layout("custom", 0, (2.6, 0.0), ((2.3, 0.0),), ((-3.5, 2.5),), None, (0.0,), (0.0,))
+
+
+#: The default reward's outcome part per kick event (README "Reward"); other ends as ``out``.
+STEP_OUTCOME_REWARD = {"rest": 0.0, "goal": 1.0, "interception": -1.0, "out": -1.0, "timeout": 0.0}
 
 
 def test_same_spaces_as_the_2d_env():
@@ -102,9 +105,16 @@ def test_forward_strategy_plays_a_physics_episode():
     env = gym.make(ENV_MUJOCO, validate={"time_cap": 40.0})
     policy = StrategyPolicy("forward", env)
     obs, info = env.reset(seed=0)
-    done, kicks = False, 0
+    done, kicks, t_before = False, 0, 0.0
     while not done:
         obs, reward, terminated, truncated, info = env.step(policy(obs))
         done, kicks = terminated or truncated, kicks + 1
-        assert math.isfinite(reward)
+        # The README's default reward, written out: the outcome's part for the kick's
+        # event, minus 0.005 per game second the kick took (a ball still in play: 0).
+        outcome_part = STEP_OUTCOME_REWARD.get(info["event"], -1.0)  # fall, error: as out
+        expected = outcome_part - 0.005 * (info["time_s"] - t_before)
+        assert reward == pytest.approx(expected, abs=1e-9), (info["event"], info["time_s"])
+        if not done:
+            assert info["event"] == "rest"
+        t_before = info["time_s"]
     assert info["kicks"] == kicks and info["outcome"] != "running"

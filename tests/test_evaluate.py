@@ -8,6 +8,7 @@ import time
 
 import pytest
 
+from kickplan import BallModel
 from kickplan.cli.main import main
 from kickplan.game import evaluation
 from kickplan.game.evaluation import EvalConfig, WorkerDied, run_tasks, summarize, wilson_interval
@@ -202,11 +203,26 @@ def test_ball_model_option_reaches_the_simulator(tmp_path, capsys):
         "--workers",
         "1",
     )
-    _, const, _ = run_json(capsys, *args)
-    out = tmp_path / "dec"
-    _, dec, _ = run_json(capsys, *args, "--ball-model", "deceleration", "--out", str(out))
-    doc = json.loads((out / "results.json").read_text())
-    assert doc["config"]["ball_model"] == {"type": "deceleration", "deceleration": 0.5}
-    assert const["setups"][0]["games"] == dec["setups"][0]["games"] == 2
-    times = [g["time_s"] for g in doc["games"]]
-    assert all(t > 0 for t in times)
+    runs = {}
+    for model in ("constant", "deceleration"):
+        out = tmp_path / model
+        _, summary, _ = run_json(capsys, *args, "--ball-model", model, "--out", str(out))
+        assert summary["setups"][0]["games"] == 2
+        runs[model] = json.loads((out / "results.json").read_text())
+    assert runs["deceleration"]["config"]["ball_model"] == {
+        "type": "deceleration",
+        "deceleration": 0.5,
+    }
+    # Both games are one 4 m kick that crosses the goal line mid-roll: at the constant
+    # 1 m/s the goal comes after s seconds for a goal line s metres away; a decelerating
+    # ball (2 m/s off the foot) gets there sooner, at the deceleration model's time for s.
+    # The same times in both runs would mean --ball-model never reached the simulator.
+    decelerating = BallModel("deceleration", deceleration=0.5)
+    pairs = list(zip(runs["constant"]["games"], runs["deceleration"]["games"]))
+    assert len(pairs) == 2
+    for c, d in pairs:
+        assert (c["outcome"], c["kicks"]) == (d["outcome"], d["kicks"]) == ("goal", 1)
+        assert c["layout_index"] == d["layout_index"]
+        s = c["time_s"] * 1.0  # the roll's distance to the goal line [m]
+        assert d["time_s"] == pytest.approx(decelerating.travel_time(4.0, s), rel=1e-9)
+        assert d["time_s"] < c["time_s"]

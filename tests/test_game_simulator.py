@@ -202,12 +202,37 @@ def test_game_config_rejects_bad_values():
         GameConfig(time_cap=0.0)
 
 
-def test_many_kicks_per_second_smoke():
-    # Not a timing assertion: the forward policy finishes every layout in a handful of kicks.
+def test_forward_policy_scores_in_ceil_d_over_2_kicks_with_nobody_in_the_way():
+    """Forward kicks 2 m straight at the goal centre, without noise: from a distance d with
+    the only opponent far behind, every game is a goal on exactly the ceil(d / 2)-th kick,
+    the ball on the goal line at the centre, no sooner than d at the ball speed."""
     cfg = GameConfig()
+    goal = (cfg.field.half_length, 0.0)
+    rng = np.random.default_rng(3)
+    for k in range(12):
+        ball = (float(rng.uniform(-2.5, 3.8)), float(rng.uniform(-2.5, 2.5)))
+        g = Game(cfg, layout(ball, [(ball[0] - 0.2, ball[1])], [FAR]), ScriptedRng([]))
+        r = play(g, ForwardPolicy(2.0))
+        d = math.dist(ball, goal)
+        assert (r.outcome, r.kicks) == ("goal", math.ceil(d / 2.0)), (k, ball, r)
+        assert g.ball == pytest.approx(goal, abs=1e-9)
+        assert r.time_s >= d / cfg.params.ball_speed - 1e-9
+
+
+def test_forward_policy_games_end_in_a_goal_or_an_interception():
+    """On the paper's random layouts, aiming at the goal centre never sends the ball out and
+    never times out; a goal comes on the ceil(d / 2)-th kick, an interception no later."""
+    cfg = GameConfig()
+    goal = (cfg.field.half_length, 0.0)
     for k in range(20):
-        r = play(Game(cfg, make_layout("random", k), np.random.default_rng(k)), ForwardPolicy(2.0))
-        assert r.outcome in ("goal", "interception", "out", "timeout") and r.kicks >= 1
+        lay = make_layout("random", k)
+        r = play(Game(cfg, lay, np.random.default_rng(k)), ForwardPolicy(2.0))
+        needed = math.ceil(math.dist(lay.ball, goal) / 2.0)
+        assert r.outcome in ("goal", "interception"), (k, r.outcome, r.cause)
+        if r.outcome == "goal":
+            assert r.kicks == needed, (k, r.kicks, needed)
+        else:
+            assert 1 <= r.kicks <= needed and r.cause in ("zone", "reached"), (k, r)
 
 
 def test_numba_kernels_match_the_numpy_expressions_bit_for_bit():

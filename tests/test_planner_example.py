@@ -53,8 +53,16 @@ def test_spec_example_with_admissible_heuristic(example_scenario: dict) -> None:
     plan = plan_scenario(parse_scenario(example_scenario), "admissible")
     _check_spec_plan(plan.to_dict())
     assert plan.kicker == 0
-    # SPEC's arithmetic: the kicker is 0.255 m from the cell centre: 1.02 s at 0.25 m/s.
-    assert math.hypot(-3.2 + 2.95, 0.2 - 0.25) / 0.25 == pytest.approx(1.0198039027185568)
+    # The first kick's time is the kicker's walk to the start cell's centre at the robot
+    # speed plus the ball's roll at the ball speed (SPEC: 1.02 s + 4.00 s), read from the
+    # scenario and the plan, not from literals: a walk measured to the ball instead of the
+    # cell centre, or a roll not over the kick's length, fails here.
+    params = PlannerParams()
+    kicker = example_scenario["teammates"][plan.kicker]
+    first = plan.kicks[0]
+    walk = math.dist(kicker, first.from_xy) / params.robot_speed
+    assert first.time == pytest.approx(walk + first.travelled / params.ball_speed, abs=1e-12)
+    assert walk > 1.0 and first.travelled == pytest.approx(4.0, abs=1e-12)
     assert plan.kicks[1].travelled == pytest.approx(3.45, abs=1e-12)
     assert plan.first_kick_direction_rad == 0.0
 

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import json
 
+import numpy as np
 import pytest
 
 from kickplan.cli.main import main
@@ -28,7 +29,7 @@ def test_one_kick_scores_under_physics(tmp_path, capsys):
     summary = json.loads(capsys.readouterr().out)
     res = json.loads((out / "results.json").read_text())
     (game,) = res["games"]
-    assert game["runner"] == "physics" and game["shortcuts"] == []
+    assert game["runner"] == "physics"
     assert game["outcome"] == "goal", (game["outcome"], game.get("cause"), game.get("error"))
     assert len(game["kicks"]) == 1
     kick = game["kicks"][0]
@@ -48,10 +49,40 @@ def test_one_kick_scores_under_physics(tmp_path, capsys):
     assert "SYNTHETIC" not in report and "| goal |" in report
 
 
-def test_a_game_played_kick_by_kick_scores_with_play_turn(tmp_path):
+def guard_world_steps(monkeypatch) -> tuple[list[int], list[float]]:
+    """Patch ``World.step`` to check that the state changes only inside it.
+
+    Returns (steps taken, simulated times at which the state had changed since the
+    previous step): a robot or the ball set by hand between two steps (a kinematic
+    shortcut) shows up there, whatever method wrote it.
+    """
+    from sim_mujoco.world import World
+
+    after_last_step: dict[int, tuple[float, np.ndarray, np.ndarray]] = {}
+    moved_at: list[float] = []
+    steps = [0]
+    real_step = World.step
+
+    def guarded_step(self, n=1):
+        d = self.data
+        before = after_last_step.get(id(self))
+        if before is not None:
+            t, qpos, qvel = before
+            if d.time != t or not (np.array_equal(d.qpos, qpos) and np.array_equal(d.qvel, qvel)):
+                moved_at.append(float(d.time))
+        real_step(self, n)
+        after_last_step[id(self)] = (d.time, d.qpos.copy(), d.qvel.copy())
+        steps[0] += 1
+
+    monkeypatch.setattr(World, "step", guarded_step)
+    return steps, moved_at
+
+
+def test_a_game_played_kick_by_kick_scores_with_play_turn(tmp_path, monkeypatch):
     from sim_mujoco.validate import ValidateConfig, scenario_games
     from sim_mujoco.validate.physics_game import KickTurn, PhysicsGame
 
+    steps, moved_at = guard_world_steps(monkeypatch)
     scen = tmp_path / "one_kick_goal.json"
     scen.write_text(json.dumps(ONE_KICK_GOAL))
     (spec,) = scenario_games([scen], None, ["planning"], seed=1)
@@ -68,3 +99,5 @@ def test_a_game_played_kick_by_kick_scores_with_play_turn(tmp_path):
     # The roll starts where the ball lay at the contact, and ends in the goal.
     assert (traj.x[0], traj.y[0]) == turn.approach["ball"] and traj.x[-1] > 4.5
     assert game.world.ball_status() == "goal_opponent"
+    # Only physics moved anything: no state written between two steps (no shortcut).
+    assert steps[0] > 100 and moved_at == []

@@ -94,7 +94,8 @@ class ValidateConfig:
     @property
     def shortcuts(self) -> tuple[str, ...]:
         """Kinematic shortcuts in force, named in every report (none exists: robots and
-        ball move only through physics)."""
+        ball move only through physics; ``tests/test_validate_physics.py`` checks a game's
+        state changes only inside ``World.step``, rather than this constant)."""
         return ()
 
     def to_dict(self) -> dict[str, Any]:
