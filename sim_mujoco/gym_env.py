@@ -12,8 +12,9 @@ by hand.
 
 Differences from the 2D env, all from physics:
 
-* positions are measured (ball centre, robot trunks), clipped to the field and
-  its border strip; a robot that fell is masked out of the observation;
+* positions are the simulator's exact ones (ball centre, robot trunks: perfect
+  perception, ground truth), clipped to the field and its border strip; a robot
+  that fell is masked out of the observation;
 * the kick length is what the kick table can do: a length outside its range
   (0.80–2.73 m for the shipped table) is kicked at the nearest it reaches
   (``info["kick_length_note"]`` says so); the default kick length is 2 m;

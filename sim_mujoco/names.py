@@ -22,6 +22,7 @@ __all__ = [
     "TEAMS",
     "robot_name",
     "robot_prefix",
+    "team_of",
     "goal_name",
 ]
 
@@ -49,6 +50,14 @@ def robot_name(team: str, index: int) -> str:
     if team not in TEAMS:
         raise ValueError(f"team must be one of {TEAMS}, got {team!r}")
     return f"{team}_{index}"
+
+
+def team_of(name: str) -> str:
+    """The team (``ours`` or ``theirs``) of robot ``name`` (``ours_0``, ``theirs_3``, ...)."""
+    team = name.rsplit("_", 1)[0]
+    if team not in TEAMS:
+        raise ValueError(f"not a robot name: {name!r} (robots are named ours_<i> or theirs_<i>)")
+    return team
 
 
 def robot_prefix(name: str) -> str:

@@ -15,6 +15,7 @@ from kickplan.game.evaluation import EvalConfig, game_rng
 from kickplan.game.expert_table import ExpertTable
 from kickplan.game.simulator import Game, GameState, KickOutcome
 from kickplan.game.strategies import make_policy
+from kickplan.text import count
 
 __all__ = [
     "table_markdown",
@@ -47,9 +48,9 @@ def table_markdown(summary: dict[str, Any], cfg: EvalConfig) -> str:
     out = [
         "# Results of `kickplan evaluate`",
         "",
-        f"{cfg.games} layouts of each kind, seed {cfg.seed}. Success with its 95 % Wilson interval;"
-        " time to goal, kicks and possession over won games; intersected (kicks through an"
-        " opponent zone) over all games.",
+        f"{count(cfg.games, 'layout')} of each kind, seed {cfg.seed}. Success with its 95 % Wilson"
+        " interval; time to goal, kicks and possession over won games; intersected (kicks through"
+        " an opponent zone) over all games.",
         "",
     ]
     for L in _lengths_in_report_order(cfg.kick_lengths):
@@ -71,6 +72,14 @@ def table_markdown(summary: dict[str, Any], cfg: EvalConfig) -> str:
                 f"{_fmt(s['kicks'], '.2f')} | {_fmt(poss, '.0f')} | {s['intersected']:.2f} |"
             )
         out.append("")
+    out += [
+        "Columns: *Success, %*: games scored, of the games played; *95 % CI*: its Wilson score"
+        " interval; *Time to goal, s*: mean game time at the goal [s]; *Kicks*: mean kicks per"
+        f" won game; *Possession, %*: mean fraction of the game time one of our robots is within"
+        f" {cfg.game.reach:g} m (the game's reach) of the ball; *Intersected*: mean number of"
+        " kicks per game whose path entered an opponent's zone.",
+        "",
+    ]
     return "\n".join(out)
 
 
@@ -137,7 +146,7 @@ def plot_success(summary: dict[str, Any], cfg: EvalConfig, path: str | Path) -> 
         ax.set_ylim(0, 100)
     axes[0][0].set_ylabel("success rate, % (95 % Wilson interval)")
     axes[0][-1].legend(loc="upper right", fontsize=8)
-    fig.suptitle(f"Goals scored, {cfg.games} layouts per kind (seed {cfg.seed})")
+    fig.suptitle(f"Goals scored, {count(cfg.games, 'layout')} per kind (seed {cfg.seed})")
     fig.tight_layout()
     path = Path(path)
     fig.savefig(path, dpi=130)
@@ -253,7 +262,8 @@ def _draw_game(
     ax.set_yticks([])
     res = game.result()
     ax.set_title(
-        f"{title}: {res.outcome} ({res.cause}), {res.time_s:.1f} s, {res.kicks} kicks", fontsize=10
+        f"{title}: {res.outcome} ({res.cause}), {res.time_s:.1f} s, {count(res.kicks, 'kick')}",
+        fontsize=10,
     )
 
 

@@ -5,7 +5,8 @@
   the 2D rule says reaches the ball first under each model (and with the
   physical ball path) against who did in physics;
 * per setup (layout, kick length, strategy): success under physics and in 2D,
-  mean time, kicks, possession, falls, outcome counts;
+  mean time, kicks, possession (physics and 2D), falls (ours and theirs apart),
+  outcome counts;
 * over the run: time-error statistics per model and the interception-prediction
   disagreement rates.
 """
@@ -31,9 +32,10 @@ from kickplan.timing import (
     time_errors,
     trajectory_ball_path,
 )
+from sim_mujoco.names import TEAM_OURS, TEAM_THEIRS, team_of
 from sim_mujoco.validate.config import ValidateConfig
 
-__all__ = ["comparison_models", "analyse_kick", "analyse_run", "setups_table"]
+__all__ = ["comparison_models", "analyse_kick", "analyse_run", "setups_table", "falls_of"]
 
 
 def comparison_models(config: ValidateConfig) -> tuple[list[NamedModel], dict[str, list[str]]]:
@@ -71,7 +73,7 @@ def _walkers(kick: dict[str, Any], exclude: Sequence[str], speed: float) -> list
     for name, p in sorted(kick.get("robots_at_contact", {}).items()):
         if name in exclude:
             continue
-        team = "ours" if name.startswith("ours") else "theirs"
+        team = team_of(name)
         lx = float(line_x) if (name == gk and line_x is not None) else None
         out.append(
             Walker(name, team, float(p[0]), float(p[1]), speed, lx, 1.3 if lx is not None else None)
@@ -141,6 +143,12 @@ def analyse_kick(
     return out
 
 
+def falls_of(record: dict[str, Any], team: str) -> int:
+    """How many of ``team``'s robots fell in a game record (records before the fall
+    entries carried ``team`` are read from the robot's name)."""
+    return sum(1 for f in record.get("falls", []) if f.get("team", team_of(f["robot"])) == team)
+
+
 def _mean(values: Iterable[float | None]) -> float | None:
     a = [float(v) for v in values if v is not None and math.isfinite(float(v))]
     return float(np.mean(a)) if a else None
@@ -167,8 +175,9 @@ def setups_table(records: Sequence[dict[str, Any]]) -> list[dict[str, Any]]:
         outcomes: dict[str, int] = {}
         for r in rs:
             outcomes[r.get("outcome", "?")] = outcomes.get(r.get("outcome", "?"), 0) + 1
-        errors = sum(1 for r in rs if r.get("outcome") == "error")
-        played = len(rs) - errors
+        played_rs = [r for r in rs if r.get("outcome") != "error"]
+        errors = len(rs) - len(played_rs)
+        played = len(played_rs)
         rows.append(
             {
                 "layout": layout,
@@ -181,7 +190,11 @@ def setups_table(records: Sequence[dict[str, Any]]) -> list[dict[str, Any]]:
                 "time_s": _mean(r.get("time_s") for r in won),
                 "kicks": _mean(len(r.get("kicks", [])) for r in won),
                 "possession": _mean(r.get("possession") for r in won),
-                "falls": _mean(len(r.get("falls", [])) for r in rs),
+                # Falls per game over the games physics played to an end: every robot,
+                # then ours and theirs apart (an opponent's fall is no failure of ours).
+                "falls": _mean(len(r.get("falls", [])) for r in played_rs),
+                "falls_ours": _mean(falls_of(r, TEAM_OURS) for r in played_rs),
+                "falls_theirs": _mean(falls_of(r, TEAM_THEIRS) for r in played_rs),
                 "outcomes": outcomes,
                 "twod_success_rate": (len(twod_won) / len(twod)) if twod else None,
                 "twod_success_rate_all": (

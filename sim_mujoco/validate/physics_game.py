@@ -2,8 +2,9 @@
 
 One game (:func:`play`):
 
-1. **Decide** from the measured state (ball centre, trunks of the robots that
-   have not fallen): the ``planning`` strategy plans with A* (our closest robot
+1. **Decide** from the true state read from the simulator (perfect perception,
+   ground truth: ball centre, trunks of the robots that have not fallen): the
+   ``planning`` strategy plans with A* (our closest robot
    kicks; ``no_path`` ends the game with its own cause), the other strategies
    are ``kickplan evaluate``'s policies. The planner is given the kick length
    the robot really reaches: the requested one, or, when the kick table does
@@ -38,6 +39,7 @@ import numpy as np
 from kickplan.errors import KickplanError
 from kickplan.planner import Planner
 from kickplan.timing import Trajectory
+from sim_mujoco.names import team_of
 from sim_mujoco.validate.config import ValidateConfig
 from sim_mujoco.validate.execute import GameOutput, first_reacher
 from sim_mujoco.validate.games import GameSpec
@@ -650,8 +652,11 @@ class PhysicsGame:
             "time_s": total,
             "kicks": kicks,
             "possession": self.possession_time / total if total > 0 else None,
+            # Physics' definition: one of our standing robots' trunk within this of the ball.
+            "possession_radius_m": PHYSICS_REACH,
+            # Every robot that fell, ours and theirs: "team" lets the reports count them apart.
             "falls": [
-                {"robot": n, "time": t, "detected_by": self.fall_detector[n]}
+                {"robot": n, "team": team_of(n), "time": t, "detected_by": self.fall_detector[n]}
                 for n, t in sorted(self.fallen.items(), key=lambda kv: kv[1])
             ],
             "video_error": self.video.error if self.video is not None else None,

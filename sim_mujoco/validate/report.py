@@ -7,7 +7,11 @@ from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
 
-__all__ = ["write_report"]
+from kickplan.text import count
+from sim_mujoco.names import TEAM_OURS, TEAM_THEIRS
+from sim_mujoco.validate.analysis import falls_of
+
+__all__ = ["write_report", "median_curve", "MEDIAN_MIN_KICKS"]
 
 MODEL_COLOURS = ("#d03030", "#1f5fd0", "#2a9d3a", "#b05fd0", "#e08a00", "#555555")
 
@@ -24,6 +28,92 @@ def _pct(v: float | None) -> str:
     return "–" if v is None else f"{100 * v:.0f} %"
 
 
+def _radius(r: float | None) -> str:
+    return "–" if r is None else f"{r:g} m"
+
+
+def _possession_radii(
+    records: Sequence[dict[str, Any]], config: dict[str, Any]
+) -> tuple[float | None, float]:
+    """(physics, 2D) possession radii [m], as the records carry them (older records: the
+    physics reach they recorded; the 2D one is the run's ``reach``)."""
+    phys = next(
+        (
+            r.get("possession_radius_m", (r.get("physics") or {}).get("reach"))
+            for r in records
+            if r.get("possession_radius_m") is not None or r.get("physics")
+        ),
+        None,
+    )
+    twod = next(
+        (
+            (r.get("twod") or {}).get("possession_radius_m")
+            for r in records
+            if (r.get("twod") or {}).get("possession_radius_m") is not None
+        ),
+        config["reach"],
+    )
+    return phys, twod
+
+
+def _model_text(m: dict[str, Any]) -> str:
+    """A ball model in words: its kind once, then its parameters with units."""
+    kind = m["type"]
+    if kind == "constant":
+        return f"constant speed {m['ball_speed']:.4g} m/s"
+    text = f"constant deceleration {m['deceleration']:.4g} m/s²"
+    if kind == "deceleration_drag":
+        text = f"deceleration {m['deceleration']:.4g} m/s² + linear drag {m['drag']:.4g} 1/s"
+    return text
+
+
+#: The bold median of the time-error plot is drawn only where at least this many kicks
+#: reach the distance: fewer make the "median" one kick's curve or the midpoint of two.
+MEDIAN_MIN_KICKS = 5
+#: Spacing of the distances [m] at which each kick's error curve is read for the median.
+MEDIAN_STEP_M = 0.05
+
+
+def median_curve(
+    curves: Sequence[Any], min_kicks: int = MEDIAN_MIN_KICKS, step: float = MEDIAN_STEP_M
+) -> tuple[Any, Any, Any]:
+    """Median over kicks of error-against-distance curves (rows ``[distance, error]``).
+
+    Each kick is read at the same distances (linear interpolation) up to the farthest
+    distance it reached, so the median at a distance is over the kicks that got there,
+    never over a pool of one kick's samples in one place and another kick's in the next.
+    Returns ``(distance, median, kicks)``: the distances [m] where at least ``min_kicks``
+    kicks reach, the median error there [s], and every grid distance with its count of
+    kicks (a pair of arrays), for saying how many a median stands on.
+    """
+    import numpy as np
+
+    clean = []
+    for c in curves:
+        c = np.asarray(c, dtype=float)
+        c = c[np.isfinite(c).all(axis=1)]
+        if len(c) >= 2:
+            # Distance covered never decreases; np.interp needs it increasing.
+            d = np.maximum.accumulate(c[:, 0])
+            keep = np.concatenate(([True], np.diff(d) > 0))
+            clean.append((d[keep], c[keep, 1]))
+    if not clean:
+        empty = np.zeros(0)
+        return empty, empty, (empty, np.zeros(0, dtype=int))
+    far = max(d[-1] for d, _ in clean)
+    grid = np.arange(0.0, far + 1e-9, step)
+    values = np.full((len(clean), len(grid)), np.nan)
+    for i, (d, e) in enumerate(clean):
+        inside = (grid >= d[0]) & (grid <= d[-1])
+        values[i, inside] = np.interp(grid[inside], d, e)
+    n = np.isfinite(values).sum(axis=0)
+    enough = n >= min_kicks
+    med = np.full(len(grid), np.nan)
+    if enough.any():
+        med[enough] = np.nanmedian(values[:, enough], axis=0)
+    return grid[enough], med[enough], (grid, n)
+
+
 def _plot_time_errors(
     records: Sequence[dict[str, Any]], models: Sequence[str], out: Path
 ) -> Path | None:
@@ -33,9 +123,18 @@ def _plot_time_errors(
     import matplotlib.pyplot as plt
     import numpy as np
 
-    fig, axes = plt.subplots(1, 2, figsize=(11, 4.2), sharey=True)
+    fig, grid_axes = plt.subplots(
+        2,
+        2,
+        figsize=(11, 5.6),
+        sharex="col",
+        gridspec_kw={"height_ratios": (4, 1)},
+        squeeze=False,
+    )
+    axes, count_axes = grid_axes[0], grid_axes[1]
+    axes[1].sharey(axes[0])
     everything: list[float] = []
-    for ax, basis in zip(axes, ("measured", "planned")):
+    for ax, cax, basis in zip(axes, count_axes, ("measured", "planned")):
         for k, name in enumerate(models):
             colour = MODEL_COLOURS[k % len(MODEL_COLOURS)]
             curves = [
@@ -54,21 +153,29 @@ def _plot_time_errors(
             pts = np.concatenate(curves)
             pts = pts[np.isfinite(pts).all(axis=1)]
             everything.extend(pts[:, 1].tolist())
-            edges = np.arange(0.0, pts[:, 0].max() + 0.2, 0.2)
-            centres, medians = [], []
-            for lo, hi in zip(edges, edges[1:]):
-                inside = pts[(pts[:, 0] >= lo) & (pts[:, 0] < hi), 1]
-                if len(inside) >= 3:
-                    centres.append(0.5 * (lo + hi))
-                    medians.append(float(np.median(inside)))
-            ax.plot(centres, medians, color=colour, lw=2.2, label=f"{name} ({len(curves)} kicks)")
+            d, med, (grid, n) = median_curve(curves)
+            label = f"{name}: {count(len(curves), 'kick')}"
+            if len(d):
+                label += f", median to {d[-1]:.1f} m"
+                ax.plot(d, med, color=colour, lw=2.2)
+            else:
+                label += f", too few for a median (< {MEDIAN_MIN_KICKS})"
+            # The legend entry is the thin line every kick is drawn with.
+            ax.plot([], [], color=colour, lw=0.8, label=label)
+            cax.step(grid, n, where="mid", color=colour, lw=1.0)
         ax.axhline(0.0, color="k", lw=0.5)
-        ax.set_xlabel("distance covered [m]")
         titles = {"measured": "given the distance the ball covered", "planned": "given the plan"}
         ax.set_title(titles[basis])
         ax.grid(alpha=0.3)
         if ax.get_legend_handles_labels()[0]:
+            ax.plot(
+                [], [], color="k", lw=2.2, label=f"median where ≥ {MEDIAN_MIN_KICKS} kicks reach"
+            )
             ax.legend(loc="lower left", fontsize=8)
+        cax.axhline(MEDIAN_MIN_KICKS, color="k", lw=0.6, ls=":")
+        cax.set_xlabel("distance covered [m]")
+        cax.grid(alpha=0.3)
+        cax.set_ylim(bottom=0)
     if not everything:
         plt.close(fig)
         return None
@@ -77,7 +184,11 @@ def _plot_time_errors(
     pad = 0.1 * max(hi - lo, 0.2)
     axes[0].set_ylim(min(lo, 0.0) - pad, max(hi, 0.0) + pad)
     axes[0].set_ylabel("model time - physics time [s]")
-    fig.suptitle("Time to reach each point of the ball's path: model against physics (median bold)")
+    count_axes[0].set_ylabel("kicks reaching")
+    fig.suptitle(
+        "Time to reach each point of the ball's path: model against physics "
+        f"(bold: median where ≥ {MEDIAN_MIN_KICKS} kicks reach; below: kicks reaching)"
+    )
     fig.tight_layout()
     fig.savefig(out, dpi=110)
     plt.close(fig)
@@ -107,9 +218,22 @@ def _plot_endpoints(records: Sequence[dict[str, Any]], out: Path) -> Path | None
                 ax.plot([fr[0], rest[0]], [fr[1], rest[1]], color="white", lw=1.2, ls="--")
                 ax.plot(rest[0], rest[1], "o", color="#ffa500", ms=5, mec="k", mew=0.5)
             drawn = True
-    ax.plot([], [], "x-", color="#ffe14d", label="planned end")
-    ax.plot([], [], "o--", color="#ffa500", label="physical rest / end")
-    ax.legend(loc="lower left", fontsize=8)
+    # One legend entry per style drawn above, in the same colour, line and marker.
+    ax.plot([], [], "-", color="#ffe14d", lw=1, label="planned kick: start to planned end")
+    ax.plot([], [], "x", color="#ffe14d", ms=6, label="planned end")
+    ax.plot([], [], "--", color="white", lw=1.2, label="physics: start to where the kick ended")
+    ax.plot(
+        [],
+        [],
+        "o",
+        color="#ffa500",
+        ms=5,
+        mec="k",
+        mew=0.5,
+        label="where the ball came to rest, or was stopped (a robot, the goal, the line)",
+    )
+    # A grey box: the white dashed entry would vanish on a white legend.
+    ax.legend(loc="lower left", fontsize=8, facecolor="0.35", labelcolor="white", framealpha=0.9)
     ax.set_title("Planned kick endpoints against where the ball went")
     ax.set_aspect("equal")
     fig.tight_layout()
@@ -191,18 +315,25 @@ def write_report(root: Path, results: dict[str, Any]) -> Path:
         f"`{config['params']['ball_model']['type']}` ({config['params']['ball_model']['source']}), "
         f"robot speed {config['params']['robot_speed']} m/s"
     )
+    if config["runner"] == "physics":
+        lines.append(
+            "- perception: perfect. The planner and the controllers read the ball's and the "
+            "robots' exact positions, trunk poses, velocities and joint angles from the "
+            "simulator (ground truth: no sensor noise, no vision, no state estimation)."
+        )
     for note in run.get("notes", []):
         lines.append(f"- {note}")
     lines.append("")
 
     lines.append("## Physics and 2D, per setup")
     lines.append("")
+    r_phys, r_2d = _possession_radii(records, config)
     lines.append(
         "| layout | kick [m] (used) | strategy | games | errors | success physics | success 2D | "
         "same result | time physics [s] | time 2D [s] | kicks physics | kicks 2D | possession "
-        "physics | falls/game |"
+        "physics | possession 2D | falls ours/game | falls theirs/game |"
     )
-    lines.append("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
+    lines.append("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
     for s in summary["setups"]:
         lines.append(
             f"| {s['layout']} | {s['kick_length']:g} ({_fmt(s['kick_length_used'], '.2f')}) | "
@@ -211,16 +342,37 @@ def write_report(root: Path, results: dict[str, Any]) -> Path:
             f"{_fmt(s['time_s'], '.1f')} | "
             f"{_fmt(s['twod_time_s'], '.1f')} | {_fmt(s['kicks'], '.1f')} | "
             f"{_fmt(s['twod_kicks'], '.1f')} | {_pct(s['possession'])} | "
-            f"{_fmt(s['falls'], '.2f')} |"
+            f"{_pct(s.get('twod_possession'))} | {_fmt(s.get('falls_ours'), '.2f')} | "
+            f"{_fmt(s.get('falls_theirs'), '.2f')} |"
         )
     lines.append("")
-    lines.append(
-        "*success 2D*: the same layouts in `kickplan evaluate`'s 2D simulator, with the kick "
-        "length physics planned with; both success columns count the games physics played to an "
-        "end (errors left out); *same result*: both scored or both failed. Times, kicks and "
-        "possession are over won games."
-    )
+    lines.append("Columns:")
     lines.append("")
+    lines += [
+        "- *layout*: the generator of the start positions (`attack`, `random`; `scenario` for "
+        "a scenario file); *strategy*: who chooses the kicks (`planning`: A\\*; the others: "
+        "`kickplan evaluate`'s policies).",
+        "- *kick [m] (used)*: the kick length asked for, and (in brackets) the one physics "
+        "planned with: the longest the robot's kick table reaches when the asked one is longer.",
+        "- *games*: games of the setup; *errors*: games physics could not play to an end (see "
+        "Errors below), left out of every column to the right.",
+        "- *success physics*, *success 2D*: share of the games scored under MuJoCo physics, and "
+        "by the same layouts in `kickplan evaluate`'s 2D simulator with the kick length physics "
+        "planned with.",
+        "- *same result*: games both worlds scored or both failed, of the games played.",
+        "- *time physics*, *time 2D* [s]; *kicks physics*, *kicks 2D*: mean game time to the "
+        "goal and mean number of kicks, over each world's won games.",
+        f"- *possession physics*: fraction of the game time one of our robots that has not "
+        f"fallen has its trunk centre within {_radius(r_phys)} of the ball's centre (the kick's "
+        "stand-off), mean over won games. *possession 2D*: the 2D game's own definition, one of "
+        f"ours within {_radius(r_2d)} (its reach) of the ball, mean over its won games. The two "
+        "radii differ because a kid-size robot's trunk stays about 0.3 m from a ball at its "
+        "feet; the columns are not the same measure.",
+        "- *falls ours/game*, *falls theirs/game*: robots of our team, and of the opponents, "
+        "that fell (the world's detector: trunk tilted past 1 rad or sunk to half height; or the "
+        "behaviour's own, past 0.8 rad), per game played.",
+        "",
+    ]
     lines.append(
         "Outcomes (outcome/cause): " + ", ".join(f"{k}: {v}" for k, v in summary["causes"].items())
     )
@@ -229,17 +381,25 @@ def write_report(root: Path, results: dict[str, Any]) -> Path:
     lines.append("## Per game")
     lines.append("")
     lines.append(
-        "| game | outcome | cause | time [s] | kicks | possession | falls | 2D outcome | wall [s] |"
+        "| game | outcome | cause | time [s] | kicks | possession physics | possession 2D | "
+        "falls ours | falls theirs | 2D outcome | wall [s] |"
     )
-    lines.append("|---|---|---|---|---|---|---|---|---|")
+    lines.append("|---|---|---|---|---|---|---|---|---|---|---|")
     for r in records:
         t = r.get("twod") or {}
         lines.append(
             f"| {r['game']} | {r['outcome']} | {r.get('cause')} | {_fmt(r.get('time_s'), '.1f')} | "
             f"{len(r.get('kicks', []))} | {_pct(r.get('possession'))} | "
-            f"{len(r.get('falls', []))} | "
+            f"{_pct(t.get('possession'))} | {falls_of(r, TEAM_OURS)} | "
+            f"{falls_of(r, TEAM_THEIRS)} | "
             f"{t.get('outcome', '–')}/{t.get('cause', '–')} | {_fmt(r.get('wall_s'), '.1f')} |"
         )
+    lines.append("")
+    lines.append(
+        "*time*: simulated game time [s]; *kicks*: kicks made under physics; *possession*, "
+        "*falls*: as in the table above, for this game; *2D outcome*: the 2D twin's "
+        "outcome/cause; *wall*: wall-clock seconds physics took for the game."
+    )
     errs = [r for r in records if r.get("outcome") == "error"]
     if errs:
         lines.append("")
@@ -286,13 +446,11 @@ def write_report(root: Path, results: dict[str, Any]) -> Path:
     lines.append(
         "Models: "
         + "; ".join(
-            f"`{m['name']}` = {m['type']} "
-            + ", ".join(
-                f"{k} {v:.4g}" for k, v in m.items() if k in ("ball_speed", "deceleration", "drag")
-            )
+            f"`{m['name']}` = {_model_text(m)}"
             + (f" (also {', '.join(m['same_as'])})" if m.get("same_as") else "")
             for m in summary["models"]
         )
+        + "."
     )
     lines.append("")
 
@@ -320,11 +478,11 @@ def write_report(root: Path, results: dict[str, Any]) -> Path:
     lines.append(
         f"- approach time, physics - planner's model (|kicker - ball| / robot speed): mean "
         f"{_fmt(ae['mean'], '+.1f')} s, mean absolute {_fmt(ae['mean_abs'], '.1f')} s "
-        f"over {ae['n']} kicks"
+        f"over {count(ae['n'], 'kick')}"
     )
     lines.append(
         f"- kick endpoint error (rest point - planned end, kicks that came to rest): mean "
-        f"{_fmt(ee['mean'], '.2f')} m, max {_fmt(ee['max'], '.2f')} m over {ee['n']} kicks"
+        f"{_fmt(ee['mean'], '.2f')} m, max {_fmt(ee['max'], '.2f')} m over {count(ee['n'], 'kick')}"
     )
     lines.append("")
 

@@ -132,6 +132,7 @@ def play(spec: GameSpec, config: ValidateConfig) -> GameOutput:
         "time_s": res.time_s,
         "kicks": kicks,
         "possession": res.possession,
+        "possession_radius_m": gc.reach,
         "falls": [],
         "kick_length_used": length,
         "kick_length_note": "synthetic runner: kicks reach any length (5 % noise)",

@@ -89,5 +89,7 @@ def play_2d(spec: GameSpec, config: ValidateConfig, record: dict[str, Any]) -> d
     result = play(game, policy_for(spec.strategy, length, config, scenario))
     d = result.to_dict(with_log=False)
     d["kick_length"] = length
+    # The 2D game's possession counts one of ours within its reach of the ball.
+    d["possession_radius_m"] = config.reach
     d["kick_events"] = [k.event for k in result.log]
     return d
