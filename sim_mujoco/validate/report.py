@@ -37,22 +37,15 @@ def _possession_radii(
 ) -> tuple[float | None, float]:
     """(physics, 2D) possession radii [m], as the records carry them (older records: the
     physics reach they recorded; the 2D one is the run's ``reach``)."""
-    phys = next(
-        (
-            r.get("possession_radius_m", (r.get("physics") or {}).get("reach"))
-            for r in records
-            if r.get("possession_radius_m") is not None or r.get("physics")
-        ),
-        None,
-    )
-    twod = next(
-        (
-            (r.get("twod") or {}).get("possession_radius_m")
-            for r in records
-            if (r.get("twod") or {}).get("possession_radius_m") is not None
-        ),
-        config["reach"],
-    )
+    phys: float | None = None
+    twod = float(config["reach"])
+    for r in reversed(records):
+        mine = r.get("possession_radius_m", (r.get("physics") or {}).get("reach"))
+        if mine is not None:
+            phys = float(mine)
+        theirs = (r.get("twod") or {}).get("possession_radius_m")
+        if theirs is not None:
+            twod = float(theirs)
     return phys, twod
 
 
@@ -276,7 +269,8 @@ def _plot_success(setups: Sequence[dict[str, Any]], out: Path) -> Path | None:
     ax.set_yticks(np.linspace(0, 1, 6))
     ax.set_ylabel("success rate (games physics played to an end)")
     ax.legend(loc="upper left", fontsize=8)
-    ax.set_title("Success under physics and in 2D, per strategy (same layouts)")
+    # Two lines: with one or two setups the figure is narrower than a one-line title.
+    ax.set_title("Success under physics and in 2D,\nper strategy (same layouts)", fontsize=10)
     ax.grid(axis="y", alpha=0.3)
     fig.tight_layout()
     fig.savefig(out, dpi=110)
