@@ -434,7 +434,12 @@ def write_report(root: Path, results: dict[str, Any]) -> Path:
             + f" | {_fmt(s['rmse_mean'], '.3f')} |"
         )
     lines.append("")
-    lines.append("Cells: mean signed error [s] (mean absolute error).")
+    lines.append(
+        "Columns: *model* and *basis* as above; *kicks*: kicks with a trajectory on that basis; "
+        "*err 25 %* ... *err 100 %*: the error where the ball is 25 % ... 100 % of the way along "
+        "the distance of the basis, mean signed error [s] (mean absolute error); *mean RMSE*: "
+        "each kick's root mean square error over its samples, averaged over the kicks."
+    )
     lines.append("")
     models = [m["name"] for m in summary["models"]]
     lines.append(
@@ -466,6 +471,14 @@ def write_report(root: Path, results: dict[str, Any]) -> Path:
             f"{s['interception_disagree']} ({_pct(s['interception_disagree_rate'])}) |"
         )
     lines.append("")
+    lines.append(
+        "Columns: *ball path*: the ball model the rule moved the ball with (`physics_ball`: "
+        "the ball's recorded path); *kicks*: kicks with both a prediction and a physical "
+        "answer; *wrong first team*: the rule's first to the ball (ours, theirs, the goal, "
+        "nobody) is not what physics gave; *wrong interception call*: the rule says an "
+        "opponent gets there first and physics does not, or the reverse."
+    )
+    lines.append("")
     ae, ee = summary["approach_error_s"], summary["endpoint_error_m"]
     lines.append("## Walking and kicking")
     lines.append("")
@@ -487,10 +500,20 @@ def write_report(root: Path, results: dict[str, Any]) -> Path:
     ]
     lines.append("## Plots")
     lines.append("")
+    captions = {
+        "time_error.png": (
+            "Thin lines: one kick each. Bold: the median over the kicks that reach each "
+            f"distance, drawn only where at least {MEDIAN_MIN_KICKS} do; the lower panels "
+            "count the kicks reaching each distance."
+        ),
+    }
     for name, path in pics:
         if path is not None:
             lines.append(f"![{name}]({name})")
             lines.append("")
+            if name in captions:
+                lines.append(captions[name])
+                lines.append("")
     vids = [r for r in records if r.get("video")]
     if vids:
         lines.append("## Videos")
