@@ -54,10 +54,9 @@ def _model_text(m: dict[str, Any]) -> str:
     kind = m["type"]
     if kind == "constant":
         return f"constant speed {m['ball_speed']:.4g} m/s"
-    text = f"constant deceleration {m['deceleration']:.4g} m/s²"
     if kind == "deceleration_drag":
-        text = f"deceleration {m['deceleration']:.4g} m/s² + linear drag {m['drag']:.4g} 1/s"
-    return text
+        return f"deceleration {m['deceleration']:.4g} m/s² + linear drag {m['drag']:.4g} 1/s"
+    return f"constant deceleration {m['deceleration']:.4g} m/s²"
 
 
 #: The bold median of the time-error plot is drawn only where at least this many kicks
