@@ -607,7 +607,18 @@ class PhysicsGame:
                 kick = self._kick_record(dec, ball0, t_decide)
                 if r is None:
                     # The kick ended without the foot touching the ball: re-plan and try again.
-                    kick.update({"trajectory": None, "ended_by": "miss", "rest": list(self.ball())})
+                    # The keys every kick carries stay present: the ball did not leave
+                    # where it lay ("from" = "rest") and there was no contact to time.
+                    here = list(self.ball())
+                    kick.update(
+                        {
+                            "trajectory": None,
+                            "ended_by": "miss",
+                            "from": here,
+                            "rest": here,
+                            "approach_s": None,
+                        }
+                    )
                     kick["first_reacher"] = first_reacher("none")
                     kicks.append(kick)
                     misses += 1

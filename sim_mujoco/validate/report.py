@@ -202,8 +202,8 @@ def _plot_endpoints(records: Sequence[dict[str, Any]], out: Path) -> Path | None
     for rec in records:
         for kick in rec.get("kicks", []):
             fr, pe, rest = kick.get("from"), kick.get("planned_end"), kick.get("rest")
-            if fr is None or pe is None:
-                continue
+            if fr is None or pe is None or kick.get("ended_by") == "miss":
+                continue  # a missed kick never left: nothing physical to draw
             ax.plot([fr[0], pe[0]], [fr[1], pe[1]], color="#ffe14d", lw=1, alpha=0.8)
             ax.plot(pe[0], pe[1], "x", color="#ffe14d", ms=6)
             if rest is not None:
