@@ -7,6 +7,7 @@ from kickplan.params import PlannerParams
 from kickplan.plan import Kick, Plan
 from kickplan.planner import HEURISTICS, Planner, plan_attack, plan_scenario
 from kickplan.scenario import Scenario, load_scenario, parse_scenario
+from kickplan.team import KickType, TeamKick, TeamPlan, TeamPlanner
 
 __version__ = "0.1.0"
 
@@ -23,6 +24,10 @@ __all__ = [
     "plan_attack",
     "plan_scenario",
     "InvalidScenario",
+    "KickType",
+    "TeamKick",
+    "TeamPlan",
+    "TeamPlanner",
     "KickplanError",
     "PlannerParams",
     "Scenario",

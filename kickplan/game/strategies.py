@@ -6,6 +6,8 @@
   cost (SPEC section 3: approach + travel, doubled through a zone) plus the
   ``paper`` heuristic of the cell it reaches (a goal edge's heuristic is 0).
 * ``forward``: at the opponent goal's centre, the run's kick length.
+* ``team``: the team planner (:class:`kickplan.TeamPlanner`, beyond the paper),
+  re-planned before every kick; see :mod:`kickplan.game.team_strategy`.
 * ``expert``: the table's best-ranked candidate direction at the ball's lattice
   point whose kick (the run's length, up to the goal line) stays clear of every
   opponent zone; the best-ranked one when none does.
@@ -42,7 +44,7 @@ __all__ = [
 ]
 
 #: Strategy names, in report order.
-STRATEGIES = ("planning", "reactive", "forward", "expert")
+STRATEGIES = ("planning", "reactive", "forward", "expert", "team")
 
 Policy = Callable[[GameState], tuple[float, float]]
 
@@ -219,4 +221,8 @@ def make_policy(
         if expert_table is None:
             raise GameError("expert_table", "the expert strategy needs a table")
         return ExpertPolicy(expert_table, kick_length, params, field)
+    if name == "team":
+        from kickplan.game.team_strategy import TeamPolicy
+
+        return TeamPolicy(kick_length, params, field)
     raise GameError("strategy", f"unknown strategy {name!r}; choose {', '.join(STRATEGIES)}")

@@ -1,0 +1,59 @@
+"""The ``team`` strategy: :class:`kickplan.TeamPlanner` re-planned before every kick.
+
+It plays with the run's kick length only (one kick type, as every other
+strategy of a ``kickplan evaluate`` setup), sees the opponent goalkeeper as the
+game does (on its line), and falls back to ``forward`` when no plan exists.
+"""
+
+from __future__ import annotations
+
+from typing import Any, cast
+
+from kickplan.field import DEFAULT_FIELD, Field
+from kickplan.game.simulator import GameState
+from kickplan.params import PlannerParams
+from kickplan.team import KickType, TeamPlanner, kick_types_from_lengths
+
+__all__ = ["TeamPolicy"]
+
+
+class TeamPolicy:
+    """``(GameState) -> (direction_rad, kick_length)`` from a team plan's first kick.
+
+    Args:
+        kick_length: the run's kick length [m] (used when ``kick_types`` is None).
+        params: planner parameters (speeds, zone radius, ball model).
+        field: field geometry.
+        kick_types: the kick types to plan with, instead of the one length.
+        reach: a robot has the ball within this distance [m] (the game's rule).
+    """
+
+    def __init__(
+        self,
+        kick_length: float,
+        params: PlannerParams | None = None,
+        field: Field = DEFAULT_FIELD,
+        kick_types: tuple[KickType, ...] | None = None,
+        reach: float = 0.20,
+        pass_through_probability: float = 0.5,
+    ) -> None:
+        from kickplan.game.strategies import ForwardPolicy  # strategies imports this module
+
+        types = kick_types or kick_types_from_lengths((float(kick_length),))
+        self.planner = TeamPlanner(
+            types,
+            params or PlannerParams(),
+            field,
+            reach=reach,
+            pass_through_probability=pass_through_probability,
+        )
+        self.fallback = ForwardPolicy(kick_length, field)
+
+    def __call__(self, state: GameState) -> tuple[float, float]:
+        plan = self.planner.plan(
+            state.ball, cast(Any, state.teammates), cast(Any, state.opponents), state.goalkeeper
+        )
+        if not plan.ok:
+            return self.fallback(state)
+        first = plan.kicks[0]
+        return first.direction_rad, first.length

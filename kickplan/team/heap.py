@@ -1,0 +1,88 @@
+"""A binary min-heap for the team search, keyed by (risk, f, insertion counter).
+
+The paper's search (:mod:`kickplan.search`) orders by (f, counter); the team
+search orders lexicographically by risk first, so it needs the integer risk in
+the key itself: folding it into a float (risk·BIG + f) would round f at the
+1e-7 s level and could pop two near-equal states in the wrong order. The
+counter makes ties resolve in a fixed order (deterministic output); stale
+entries are skipped by the caller (lazy deletion).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from numba import njit
+
+__all__ = ["heap_push", "heap_pop"]
+
+
+@njit(cache=True, inline="always")
+def _less(ra, fa, ca, rb, fb, cb):
+    if ra != rb:
+        return ra < rb
+    return fa < fb or (fa == fb and ca < cb)
+
+
+@njit(cache=True)
+def heap_push(hr, hf, hc, hs, size, r, f, c, s):
+    """Push state ``s`` with key (r, f, c); returns the (possibly grown) arrays and new size."""
+    if size == hf.shape[0]:
+        nr = np.empty(2 * size, np.int64)
+        nf = np.empty(2 * size, np.float64)
+        nc = np.empty(2 * size, np.int64)
+        ns = np.empty(2 * size, np.int64)
+        nr[:size] = hr
+        nf[:size] = hf
+        nc[:size] = hc
+        ns[:size] = hs
+        hr, hf, hc, hs = nr, nf, nc, ns
+    k = size
+    while k > 0:
+        parent = (k - 1) >> 1
+        if _less(r, f, c, hr[parent], hf[parent], hc[parent]):
+            hr[k] = hr[parent]
+            hf[k] = hf[parent]
+            hc[k] = hc[parent]
+            hs[k] = hs[parent]
+            k = parent
+        else:
+            break
+    hr[k] = r
+    hf[k] = f
+    hc[k] = c
+    hs[k] = s
+    return hr, hf, hc, hs, size + 1
+
+
+@njit(cache=True)
+def heap_pop(hr, hf, hc, hs, size):
+    """Remove the smallest entry; returns its state and the new size."""
+    top_s = hs[0]
+    size -= 1
+    if size > 0:
+        r = hr[size]
+        f = hf[size]
+        c = hc[size]
+        s = hs[size]
+        k = 0
+        while True:
+            child = 2 * k + 1
+            if child >= size:
+                break
+            if child + 1 < size and _less(
+                hr[child + 1], hf[child + 1], hc[child + 1], hr[child], hf[child], hc[child]
+            ):
+                child += 1
+            if _less(hr[child], hf[child], hc[child], r, f, c):
+                hr[k] = hr[child]
+                hf[k] = hf[child]
+                hc[k] = hc[child]
+                hs[k] = hs[child]
+                k = child
+            else:
+                break
+        hr[k] = r
+        hf[k] = f
+        hc[k] = c
+        hs[k] = s
+    return top_s, size

@@ -1,0 +1,359 @@
+"""The team planner: the whole attack, with receivers and opponents on every kick.
+
+Same shape as :class:`kickplan.Planner` (positions in, a plan out, no file
+I/O, one :class:`~kickplan.errors.InvalidInput` per bad field)::
+
+    from kickplan import TeamPlanner
+    planner = TeamPlanner()
+    plan = planner.plan(ball=(-3.0, 0.2), teammates=[(-3.2, 0.2), (0.0, 1.5)],
+                        opponents=[(0.5, 0.0), (4.3, 0.0)], goalkeeper=1)
+    if plan.ok:
+        first = plan.kicks[0]   # first.kick_type, first.receiver, first.direction_rad
+
+The model (each choice is the 2D game's rule where the game has one):
+
+* Every robot walks straight from where it stands now at ``robot_speed`` and
+  has the ball within ``reach`` of it; the keeper stays on its line.
+* A kick from a cell is made when the ball rests there *and* our first receiver
+  (the team-mate with the least walking time to it, the first kicker included)
+  has got there; waiting is allowed. The plan's cost is the time the ball
+  crosses the goal line.
+* A kick is risky if an opponent reaches its target strictly before our
+  receiver (a lost ball) or if its path enters opponent zones (a
+  ``pass_through_probability`` draw each). The first kick sees the opponents
+  where they stand; later kicks see the field opponents where they stand and
+  the keeper on its line at the kicking cell's y (it tracks the ball).
+* The search maximises the plan's success probability (fewest lost receptions,
+  then fewest zones), then minimises its time. See :mod:`kickplan.team.search`.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+from functools import cached_property
+from typing import Any
+
+import numpy as np
+
+from kickplan.errors import InvalidInput
+from kickplan.field import DEFAULT_FIELD, Field
+from kickplan.grid import Grid
+from kickplan.params import PlannerParams
+from kickplan.rings import ring_offsets
+from kickplan.scenario import Scenario, validate_positions
+from kickplan.team.kick_types import DEFAULT_KICK_TYPES, KickType, validate_kick_types
+from kickplan.team.plan import TeamKick, TeamPlan
+from kickplan.team.search import (
+    LOSS_RISK,
+    TEAM_HEURISTIC_CODES,
+    count_zones,
+    team_search,
+)
+
+__all__ = ["TeamPlanner", "TEAM_HEURISTICS", "TeamRing"]
+
+TEAM_HEURISTICS = tuple(TEAM_HEURISTIC_CODES)
+
+PointLike = Sequence[float]
+
+
+@dataclass(frozen=True)
+class TeamRing:
+    """The rings of several kick types, as arrays for the search.
+
+    Attributes:
+        di, dj: cell offsets (int64).
+        length: segment length ℓ = cell·sqrt(di² + dj²) of each offset [m].
+        type_index: index into the planner's kick types of each offset's type.
+    """
+
+    di: np.ndarray
+    dj: np.ndarray
+    length: np.ndarray
+    type_index: np.ndarray
+
+    @classmethod
+    def build(cls, kick_types: Sequence[KickType], cell: float) -> TeamRing:
+        """Each type's SPEC ring in order; an offset two types share keeps the first."""
+        seen: dict[tuple[int, int], int] = {}
+        for k, t in enumerate(kick_types):
+            for off in ring_offsets(t.length_m, cell):
+                seen.setdefault(off, k)
+        offs = list(seen)
+        di = np.array([o[0] for o in offs], dtype=np.int64)
+        dj = np.array([o[1] for o in offs], dtype=np.int64)
+        length = cell * np.sqrt(di.astype(np.float64) ** 2 + dj.astype(np.float64) ** 2)
+        type_index = np.array([seen[o] for o in offs], dtype=np.int64)
+        return cls(di, dj, length, type_index)
+
+
+@dataclass(frozen=True)
+class TeamPlanner:
+    """A team planner for one set of kick types and parameters; reuse it across calls.
+
+    Attributes:
+        kick_types: the kicks it may use (default: strong 4 m and short 2 m).
+        params: speeds, zone radius, post clearance and ball model (as :class:`Planner`'s;
+            ``intersect_factor`` is not used: zones are a risk here, not a time factor).
+        field: field geometry.
+        heuristic: ``admissible`` (default) or ``zero`` (Dijkstra); both return the optimum.
+        reach: a robot has the ball within this distance of it [m] (the 2D game's 0.2).
+        pass_through_probability: chance a kick gets through one opponent zone,
+            for :attr:`TeamPlan.success_probability` (the 2D game's 0.5).
+    """
+
+    kick_types: tuple[KickType, ...] = DEFAULT_KICK_TYPES
+    params: PlannerParams = field(default_factory=PlannerParams)
+    field: Field = DEFAULT_FIELD
+    heuristic: str = "admissible"
+    reach: float = 0.20
+    pass_through_probability: float = 0.5
+
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "kick_types", validate_kick_types(self.kick_types))
+        if self.heuristic not in TEAM_HEURISTIC_CODES:
+            raise InvalidInput(
+                "heuristic",
+                f"unknown heuristic {self.heuristic!r} for the team planner; "
+                f"choose {', '.join(TEAM_HEURISTICS)}",
+            )
+        if isinstance(self.reach, bool) or not (
+            isinstance(self.reach, int | float) and math.isfinite(self.reach) and self.reach >= 0
+        ):
+            raise InvalidInput("reach", f"must be a number >= 0, got {self.reach!r}")
+        p = self.pass_through_probability
+        if isinstance(p, bool) or not (isinstance(p, int | float) and 0.0 <= p <= 1.0):
+            raise InvalidInput("pass_through_probability", f"must lie in [0, 1], got {p!r}")
+        if self.params.post_clearance >= self.field.goal_half_width:
+            raise InvalidInput("params.post_clearance", "leaves no goal mouth between the posts")
+
+    @cached_property
+    def grid(self) -> Grid:
+        return Grid(self.field, self.params.cell)
+
+    @cached_property
+    def ring(self) -> TeamRing:
+        return TeamRing.build(self.kick_types, self.params.cell)
+
+    @cached_property
+    def _inv_vmax(self) -> float:
+        return 1.0 / self.params.ball_model.max_speed(float(self.ring.length.max()))
+
+    @property
+    def goal_half_y(self) -> float:
+        """|y| bound of the goal segment used by goal edges and the heuristic [m]."""
+        return self.field.goal_half_width - self.params.post_clearance
+
+    def plan(
+        self,
+        ball: PointLike,
+        teammates: Sequence[PointLike],
+        opponents: Sequence[PointLike] = (),
+        goalkeeper: int | None = None,
+    ) -> TeamPlan:
+        """Plan from positions in the field frame [m].
+
+        Args:
+            ball: the ball.
+            teammates: our robots; the one closest to the ball kicks first.
+            opponents: their robots.
+            goalkeeper: index into ``opponents`` of their keeper, who stays on its
+                line; None treats every opponent as a field player.
+        """
+        ball_xy, mate_pts, opp_pts = validate_positions(
+            ball, teammates, opponents, self.field, self.params.cell
+        )
+        if goalkeeper is not None and (
+            isinstance(goalkeeper, bool)
+            or not isinstance(goalkeeper, int | np.integer)
+            or not 0 <= goalkeeper < len(opp_pts)
+        ):
+            raise InvalidInput(
+                "goalkeeper",
+                f"must be an index into the {len(opp_pts)} opponents, got {goalkeeper!r}",
+            )
+        return self._plan_valid(ball_xy, mate_pts, opp_pts, goalkeeper)
+
+    def plan_scenario(self, scenario: Scenario) -> TeamPlan:
+        """Plan a scenario's positions (its ``opponent_goalkeeper`` is the keeper)."""
+        return self.plan(
+            scenario.ball, scenario.teammates, scenario.opponents, scenario.opponent_goalkeeper
+        )
+
+    def _plan_valid(
+        self,
+        ball_xy: tuple[float, float],
+        mate_pts: Any,
+        opp_pts: Any,
+        goalkeeper: int | None,
+    ) -> TeamPlan:
+        p = self.params
+        grid = self.grid
+        ring = self.ring
+        mates = np.ascontiguousarray(np.asarray(mate_pts, dtype=np.float64).reshape(-1, 2))
+        opps = np.ascontiguousarray(np.asarray(opp_pts, dtype=np.float64).reshape(-1, 2))
+        keeper = -1 if goalkeeper is None else int(goalkeeper)
+        si, sj = grid.snap(*ball_xy)
+        x_min, y_min = -self.field.half_length, -self.field.half_width
+        ghw = self.field.goal_half_width
+        kind, speed, decel, drag = p.ball_model.kernel_args()
+        field_opps = opps if keeper < 0 else np.delete(opps, keeper, axis=0)
+        keeper_x = float(opps[keeper, 0]) if keeper >= 0 else 0.0
+        t0 = time.perf_counter()
+        start_ready, kicker = self._start_ready(grid.centre(si, sj), mates)
+        found, risk, cost, expanded, states, offs, ready, receiver, contested = team_search(
+            grid.nx,
+            grid.ny,
+            p.cell,
+            x_min,
+            y_min,
+            si,
+            sj,
+            start_ready,
+            ring.di,
+            ring.dj,
+            ring.length,
+            self.field.half_length,
+            self.goal_half_y,
+            mates[:, 0].copy(),
+            mates[:, 1].copy(),
+            opps[:, 0].copy(),
+            opps[:, 1].copy(),
+            keeper,
+            float(self.reach),
+            p.robot_speed,
+            opps[:, 0].copy(),
+            opps[:, 1].copy(),
+            field_opps[:, 0].copy(),
+            field_opps[:, 1].copy(),
+            keeper_x,
+            ghw,
+            keeper >= 0,
+            p.opponent_radius,
+            TEAM_HEURISTIC_CODES[self.heuristic],
+            self._inv_vmax,
+            kind,
+            speed,
+            decel,
+            drag,
+        )
+        plan_ms = (time.perf_counter() - t0) * 1e3
+        if not found:
+            return TeamPlan(
+                "no_path", math.inf, 0.0, 0, 0, (), int(expanded), plan_ms, kicker, self.heuristic
+            )
+        kicks = self._kicks(
+            states,
+            offs,
+            si,
+            sj,
+            start_ready,
+            kicker,
+            ready,
+            receiver,
+            contested,
+            opps,
+            field_opps,
+            keeper,
+        )
+        lost = sum(k.contested for k in kicks)
+        zones = sum(k.zones for k in kicks)
+        assert int(risk) == lost * LOSS_RISK + zones  # the kernel's label is the plan's risk
+        prob = 0.0 if lost else self.pass_through_probability**zones
+        return TeamPlan(
+            "ok",
+            kicks[-1].arrival_time_s,
+            prob,
+            lost,
+            zones,
+            kicks,
+            int(expanded),
+            plan_ms,
+            kicker,
+            self.heuristic,
+        )
+
+    def _start_ready(self, centre: tuple[float, float], mates: np.ndarray) -> tuple[float, int]:
+        """Our kicker (closest to the ball cell's centre, first index on a tie) and its time [s]."""
+        d = np.hypot(mates[:, 0] - centre[0], mates[:, 1] - centre[1])
+        kicker = int(np.argmin(d))
+        return max(float(d[kicker]) - self.reach, 0.0) / self.params.robot_speed, kicker
+
+    def _kicks(
+        self,
+        states: np.ndarray,
+        offs: np.ndarray,
+        si: int,
+        sj: int,
+        start_ready: float,
+        kicker: int,
+        ready: np.ndarray,
+        receiver: np.ndarray,
+        contested: np.ndarray,
+        opps: np.ndarray,
+        field_opps: np.ndarray,
+        keeper: int,
+    ) -> tuple[TeamKick, ...]:
+        """Rebuild the kicks from the search's path, recomputing times and risks."""
+        grid, ring, p = self.grid, self.ring, self.params
+        model = p.ball_model
+        goal_x = self.field.half_length
+        ghw = self.field.goal_half_width
+        ny = grid.ny
+        n_cells = grid.n_cells
+        kicks: list[TeamKick] = []
+        kick_time = start_ready
+        who = kicker
+        for k in range(len(offs)):
+            s = int(states[k])
+            ci, cj = (si, sj) if s == n_cells else divmod(s, ny)
+            o = int(offs[k])
+            ti, tj = ci + int(ring.di[o]), cj + int(ring.dj[o])
+            x0, y0 = grid.centre(ci, cj)
+            x1, y1 = grid.centre(ti, tj)
+            ell = float(ring.length[o])
+            is_goal = not grid.in_grid(ti, tj)
+            if is_goal:
+                t = (goal_x - x0) / (x1 - x0)
+                travelled = t * ell
+                end_x, end_y = x0 + t * (x1 - x0), y0 + t * (y1 - y0)
+            else:
+                travelled = ell
+                end_x, end_y = x1, y1
+            if k == 0:
+                zx, zy = opps[:, 0], opps[:, 1]
+            else:
+                zx, zy = field_opps[:, 0], field_opps[:, 1]
+                if keeper >= 0:
+                    zx = np.append(zx, opps[keeper, 0])
+                    zy = np.append(zy, min(max(y0, -ghw), ghw))
+            zones = int(count_zones(x0, y0, end_x, end_y, zx.copy(), zy.copy(), p.opponent_radius))
+            arrival = kick_time + model.travel_time(ell, travelled)
+            if is_goal:
+                rec, lost, next_kick = None, False, arrival
+            else:
+                c = ti * ny + tj
+                rec, lost = int(receiver[c]), bool(contested[c])
+                next_kick = max(arrival, float(ready[c]))
+            kicks.append(
+                TeamKick(
+                    from_xy=(x0, y0),
+                    to_xy=(x1, y1),
+                    length=ell,
+                    kick_type=self.kick_types[int(ring.type_index[o])].name,
+                    kicker=who,
+                    receiver=rec,
+                    kick_time_s=kick_time,
+                    arrival_time_s=arrival,
+                    zones=zones,
+                    contested=lost,
+                    goal=is_goal,
+                    travelled=travelled,
+                )
+            )
+            kick_time = next_kick
+            who = rec if rec is not None else who
+        return tuple(kicks)

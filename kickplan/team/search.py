@@ -1,0 +1,348 @@
+"""The team planner's search kernel, compiled with numba.
+
+A label-setting time-dependent A*. The label of a cell is the pair
+(risk, kick time): the time the ball is kicked *from* that cell, which is when
+both the ball has come to rest there and our first receiver has walked there
+(every robot walks from t = 0; waiting is allowed). An edge (a kick of one type
+along one ring offset) from a cell kicked at time t reaches its target at
+t + travel, and the target is kicked at max(t + travel, ready[target]). That map
+is non-decreasing in t (arriving earlier never hurts), and each edge's risk does
+not depend on t, so the lexicographic order (risk, time) is preserved along
+edges and one label per cell is exact, as in Dijkstra.
+
+Risk of an edge: ``LOSS_RISK`` if an opponent reaches the target cell strictly
+before our first receiver (the 2D game's interception at rest, a sure loss),
+plus one per opponent zone the ball's path enters (each a 0.5 pass-through draw
+in the 2D game). Minimising risk lexicographically first therefore maximises
+the plan's success probability under the game's rules; time breaks ties.
+
+Heuristic ``admissible``: distance to the goal segment over the fastest launch
+speed of the rings. The ball never moves faster, and the kick time only adds
+waiting, so it never overestimates; it is also consistent (triangle
+inequality), so the first time the goal is popped its label is optimal.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from numba import njit
+
+from kickplan.ballmodel import travel_time
+from kickplan.search import segment_point_distance
+from kickplan.team.heap import heap_pop, heap_push
+
+__all__ = [
+    "team_search",
+    "cell_time",
+    "arrival_time",
+    "count_zones",
+    "TEAM_HEURISTIC_CODES",
+    "LOSS_RISK",
+]
+
+#: Heuristic names and kernel codes.
+TEAM_HEURISTIC_CODES = {"admissible": 1, "zero": 0}
+
+#: Risk of a kick whose target an opponent reaches first; larger than any zone count,
+#: so one lost reception outweighs every number of zone crossings.
+LOSS_RISK = 1 << 20
+
+_GOAL_EPS = 1e-9  # SPEC: goal-line crossing tolerance at the posts
+_TIE_EPS = 1e-12  # the 2D game's tie margin: an opponent must be strictly first
+
+
+@njit(cache=True)
+def _goal_distance(x, y, goal_x, goal_half_y):
+    dx = goal_x - x
+    if dx < 0.0:
+        dx = 0.0
+    dy = abs(y) - goal_half_y
+    if dy < 0.0:
+        dy = 0.0
+    return math.sqrt(dx * dx + dy * dy)
+
+
+@njit(cache=True)
+def _keeper_time(x, y, kx, ky, goal_half_width, reach, speed):
+    """Time [s] the keeper, held on its line x = kx, needs to come within reach of (x, y)."""
+    dx = abs(x - kx)
+    if dx > reach:
+        return math.inf
+    half = math.sqrt(max(reach * reach - dx * dx, 0.0))
+    lo = max(y - half, -goal_half_width)
+    hi = min(y + half, goal_half_width)
+    if lo > hi:
+        return math.inf
+    return max(lo - ky, ky - hi, 0.0) / speed
+
+
+@njit(cache=True)
+def arrival_time(x, y, rx, ry, reach, speed):
+    """Time [s] a robot at (rx, ry) walking straight needs to come within ``reach`` of (x, y)."""
+    d = math.hypot(rx - x, ry - y) - reach
+    return (d if d > 0.0 else 0.0) / speed
+
+
+@njit(cache=True)
+def cell_time(x, y, mate_x, mate_y, opp_x, opp_y, keeper, goal_half_width, reach, speed):
+    """At (x, y): our first receiver's time [s], its index, and whether an opponent is first.
+
+    Every robot walks straight from where it stands at ``speed`` [m/s] and has
+    the ball once within ``reach`` [m]; the keeper (index ``keeper`` into the
+    opponents, -1 for none) stays on its line. The first index wins a tie among
+    ours; an opponent must be strictly first, as in the 2D game.
+    """
+    best = math.inf
+    who = 0
+    for m in range(mate_x.shape[0]):
+        t = arrival_time(x, y, mate_x[m], mate_y[m], reach, speed)
+        if t < best:
+            best = t
+            who = m
+    lost = False
+    for k in range(opp_x.shape[0]):
+        if k == keeper:
+            t = _keeper_time(x, y, opp_x[k], opp_y[k], goal_half_width, reach, speed)
+        else:
+            t = arrival_time(x, y, opp_x[k], opp_y[k], reach, speed)
+        if t < best - _TIE_EPS:
+            lost = True
+            break
+    return best, who, lost
+
+
+@njit(cache=True)
+def count_zones(ax, ay, bx, by, zx, zy, radius):
+    """Opponent zones (centres zx, zy) within ``radius`` (<=) of the segment a–b."""
+    n = 0
+    for k in range(zx.shape[0]):
+        if segment_point_distance(ax, ay, bx, by, zx[k], zy[k]) <= radius:
+            n += 1
+    return n
+
+
+@njit(cache=True)
+def _zones_near(x0, y0, zx, zy, reach_max, out_x, out_y):
+    """Copy the zone centres within ``reach_max`` of (x0, y0) to out_x/out_y; their count."""
+    n = 0
+    for k in range(zx.shape[0]):
+        if math.hypot(zx[k] - x0, zy[k] - y0) <= reach_max:
+            out_x[n] = zx[k]
+            out_y[n] = zy[k]
+            n += 1
+    return n
+
+
+@njit(cache=True)
+def team_search(
+    nx,
+    ny,
+    cell,
+    x_min,
+    y_min,
+    start_i,
+    start_j,
+    start_ready,
+    off_di,
+    off_dj,
+    off_len,
+    goal_x,
+    goal_half_y,
+    mate_x,
+    mate_y,
+    opp_x,
+    opp_y,
+    keeper,
+    reach,
+    robot_speed,
+    first_zx,
+    first_zy,
+    later_zx,
+    later_zy,
+    keeper_x,
+    keeper_half_width,
+    has_keeper,
+    opponent_radius,
+    heuristic,
+    inv_vmax,
+    model_kind,
+    model_speed,
+    model_decel,
+    model_drag,
+):
+    """Search from the start cell to the goal.
+
+    ``first_z*``: the opponents where they stand (zones of the first kick).
+    ``later_z*``: the field opponents where they stand; for later kicks the
+    keeper (if ``has_keeper``) is added on its line x = ``keeper_x`` at the
+    kicking cell's y clamped to the goal mouth (it tracks the ball).
+
+    Each cell's receiver time and contest (:func:`cell_time`) is computed the
+    first time an edge reaches it: most of the field is never touched.
+
+    Returns ``(found, risk, time, expanded, path_states, path_offsets, ready,
+    receiver, contested)``; the path lists, from the first kick on, the state
+    each kick leaves (the start is ``nx * ny``) and the ring offset it uses; the
+    per-cell arrays are valid for the cells the search touched (the path's).
+    """
+    n_cells = nx * ny
+    start = n_cells
+    goal = n_cells + 1
+    n_states = n_cells + 2
+    g = np.full(n_states, np.inf)
+    risk = np.full(n_states, np.iinfo(np.int64).max)
+    closed = np.zeros(n_states, np.bool_)
+    parent = np.full(n_states, -1, np.int64)
+    parent_off = np.full(n_states, -1, np.int64)
+    n_off = off_di.shape[0]
+    ready = np.empty(n_cells)
+    receiver = np.empty(n_cells, np.int64)
+    contested = np.zeros(n_cells, np.bool_)
+    known = np.zeros(n_cells, np.bool_)
+
+    off_time = np.empty(n_off)
+    longest = 0.0
+    for o in range(n_off):
+        off_time[o] = travel_time(
+            model_kind, model_speed, model_decel, model_drag, off_len[o], off_len[o]
+        )
+        if off_len[o] > longest:
+            longest = off_len[o]
+    zone_reach = longest + opponent_radius + 1e-9
+    n_z = max(first_zx.shape[0], later_zx.shape[0] + 1)
+    near_x = np.empty(n_z)
+    near_y = np.empty(n_z)
+    later_all_x = np.empty(later_zx.shape[0] + 1)
+    later_all_y = np.empty(later_zx.shape[0] + 1)
+    later_all_x[: later_zx.shape[0]] = later_zx
+    later_all_y[: later_zy.shape[0]] = later_zy
+    n_later = later_zx.shape[0] + (1 if has_keeper else 0)
+
+    hr = np.empty(4096, np.int64)
+    hf = np.empty(4096, np.float64)
+    hc = np.empty(4096, np.int64)
+    hs = np.empty(4096, np.int64)
+    size = 0
+    counter = 0
+
+    g[start] = start_ready
+    risk[start] = 0
+    sx = x_min + cell * (start_i + 0.5)
+    sy = y_min + cell * (start_j + 0.5)
+    h0 = 0.0
+    if heuristic == 1:
+        h0 = _goal_distance(sx, sy, goal_x, goal_half_y) * inv_vmax
+    hr, hf, hc, hs, size = heap_push(hr, hf, hc, hs, size, 0, start_ready + h0, counter, start)
+    counter += 1
+    expanded = 0
+    found = False
+
+    while size > 0:
+        s, size = heap_pop(hr, hf, hc, hs, size)
+        if closed[s]:
+            continue  # stale: this state was expanded with a better label
+        if s == goal:
+            found = True
+            break
+        closed[s] = True
+        expanded += 1
+        if s == start:
+            ci = start_i
+            cj = start_j
+        else:
+            ci = s // ny
+            cj = s - ci * ny
+        gs = g[s]
+        rs = risk[s]
+        x0 = x_min + cell * (ci + 0.5)
+        y0 = y_min + cell * (cj + 0.5)
+        if s == start:
+            nz = _zones_near(x0, y0, first_zx, first_zy, zone_reach, near_x, near_y)
+        else:
+            if has_keeper:
+                later_all_x[n_later - 1] = keeper_x
+                later_all_y[n_later - 1] = min(max(y0, -keeper_half_width), keeper_half_width)
+            nz = _zones_near(
+                x0, y0, later_all_x[:n_later], later_all_y[:n_later], zone_reach, near_x, near_y
+            )
+        zx = near_x[:nz]
+        zy = near_y[:nz]
+        for o in range(n_off):
+            ti = ci + off_di[o]
+            tj = cj + off_dj[o]
+            x1 = x_min + cell * (ti + 0.5)
+            y1 = y_min + cell * (tj + 0.5)
+            if 0 <= ti < nx and 0 <= tj < ny:
+                child = ti * ny + tj
+                if closed[child]:
+                    continue
+                if not known[child]:
+                    ready[child], receiver[child], contested[child] = cell_time(
+                        x1,
+                        y1,
+                        mate_x,
+                        mate_y,
+                        opp_x,
+                        opp_y,
+                        keeper,
+                        keeper_half_width,
+                        reach,
+                        robot_speed,
+                    )
+                    known[child] = True
+                at = gs + off_time[o]
+                kick_t = at if at >= ready[child] else ready[child]
+                r = rs + count_zones(x0, y0, x1, y1, zx, zy, opponent_radius)
+                if contested[child]:
+                    r += LOSS_RISK
+                if r < risk[child] or (r == risk[child] and kick_t < g[child]):
+                    g[child] = kick_t
+                    risk[child] = r
+                    parent[child] = s
+                    parent_off[child] = o
+                    h = 0.0
+                    if heuristic == 1:
+                        h = _goal_distance(x1, y1, goal_x, goal_half_y) * inv_vmax
+                    hr, hf, hc, hs, size = heap_push(
+                        hr, hf, hc, hs, size, r, kick_t + h, counter, child
+                    )
+                    counter += 1
+            elif ti >= nx and x1 > goal_x:
+                t = (goal_x - x0) / (x1 - x0)
+                yc = y0 + t * (y1 - y0)
+                if abs(yc) > goal_half_y + _GOAL_EPS:
+                    continue
+                s_travel = t * off_len[o]
+                at = gs + travel_time(
+                    model_kind, model_speed, model_decel, model_drag, off_len[o], s_travel
+                )
+                xc = x0 + t * (x1 - x0)
+                r = rs + count_zones(x0, y0, xc, yc, zx, zy, opponent_radius)
+                if r < risk[goal] or (r == risk[goal] and at < g[goal]):
+                    g[goal] = at
+                    risk[goal] = r
+                    parent[goal] = s
+                    parent_off[goal] = o
+                    hr, hf, hc, hs, size = heap_push(hr, hf, hc, hs, size, r, at, counter, goal)
+                    counter += 1
+
+    if not found:
+        empty = np.empty(0, np.int64)
+        return False, 0, np.inf, expanded, empty, empty, ready, receiver, contested
+    n = 0
+    s = goal
+    while s != start:
+        n += 1
+        s = parent[s]
+    states = np.empty(n, np.int64)
+    offs = np.empty(n, np.int64)
+    s = goal
+    k = n - 1
+    while s != start:
+        states[k] = parent[s]
+        offs[k] = parent_off[s]
+        s = parent[s]
+        k -= 1
+    return True, risk[goal], g[goal], expanded, states, offs, ready, receiver, contested
