@@ -29,7 +29,7 @@ def _names(text: str) -> tuple[str, ...]:
 def add_parser(subparsers: argparse._SubParsersAction) -> argparse.ArgumentParser:
     p = subparsers.add_parser(
         "evaluate",
-        help="replay the paper's 2D experiment (planning vs reactive, forward, expert)",
+        help="replay the paper's 2D experiment (planning vs reactive, forward, expert; and team)",
         description=(
             "Play the paper's 2D game on generated layouts with each strategy and kick length; "
             "report success rate, time to goal, kicks, possession and kicks through opponent "
@@ -38,8 +38,9 @@ def add_parser(subparsers: argparse._SubParsersAction) -> argparse.ArgumentParse
     )
     p.add_argument(
         "--strategies",
-        default="planning,reactive,forward,expert",
-        help="comma-separated: planning, reactive, forward, expert (default: all)",
+        default="planning,reactive,forward,expert,team",
+        help="comma-separated: planning, reactive, forward, expert, team (the team planner, "
+        "beyond the paper) (default: all)",
     )
     p.add_argument(
         "--layouts", default="random,attack", help="comma-separated: random, attack (default: both)"

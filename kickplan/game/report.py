@@ -29,6 +29,7 @@ STRATEGY_COLOURS = {
     "reactive": "#7aa6e8",
     "forward": "#999999",
     "expert": "#e08a1e",
+    "team": "#2a9d4b",
 }
 
 

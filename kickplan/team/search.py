@@ -294,9 +294,11 @@ def team_search(
                     known[child] = True
                 at = gs + off_time[o]
                 kick_t = at if at >= ready[child] else ready[child]
-                r = rs + count_zones(x0, y0, x1, y1, zx, zy, opponent_radius)
-                if contested[child]:
-                    r += LOSS_RISK
+                r = rs + LOSS_RISK if contested[child] else rs
+                # Zones only add risk: count them only when the label could still improve.
+                if r > risk[child] or (r == risk[child] and kick_t >= g[child]):
+                    continue
+                r += count_zones(x0, y0, x1, y1, zx, zy, opponent_radius)
                 if r < risk[child] or (r == risk[child] and kick_t < g[child]):
                     g[child] = kick_t
                     risk[child] = r
@@ -318,6 +320,8 @@ def team_search(
                 at = gs + travel_time(
                     model_kind, model_speed, model_decel, model_drag, off_len[o], s_travel
                 )
+                if rs > risk[goal] or (rs == risk[goal] and at >= g[goal]):
+                    continue
                 xc = x0 + t * (x1 - x0)
                 r = rs + count_zones(x0, y0, xc, yc, zx, zy, opponent_radius)
                 if r < risk[goal] or (r == risk[goal] and at < g[goal]):

@@ -1,0 +1,99 @@
+"""The team planner returns the optimum of its model, against an independent reference.
+
+tests/reference_team.py is a plain-Python time-dependent Dijkstra over the
+explicit graph (built from reference_graph.py's SPEC rings and edges, with the
+team rules written again). On small fields it must agree with the numba A*
+(both heuristics, both ball models) on the plan's risk exactly and on its time
+to 1e-9; the plan's own kicks must add up to what it reports.
+"""
+
+from __future__ import annotations
+
+import math
+from functools import cache
+
+import numpy as np
+import pytest
+import reference_graph as ref
+import reference_team as rt
+
+from kickplan import Field, PlannerParams, TeamPlanner
+from kickplan.ballmodel import BallModel
+from kickplan.team import kick_types_from_lengths
+
+SMALL = ref.Geometry(half_length=2.0, half_width=1.5, goal_half_width=0.6, post_clearance=0.1)
+SMALL_FIELD = Field(length=4.0, width=3.0, goal_width=1.2)
+
+
+def _random_problem(seed: int, kick_lengths, decel: float | None) -> tuple[rt.TeamProblem, dict]:
+    rng = np.random.default_rng(seed)
+    hl, hw = SMALL.half_length, SMALL.half_width
+    ball = (float(rng.uniform(-hl, 0.5)), float(rng.uniform(-hw, hw)))
+    a = rng.uniform(-math.pi, math.pi)
+    mates = [(ball[0] + 0.2 * math.cos(a), ball[1] + 0.2 * math.sin(a))]
+    for _ in range(int(rng.integers(1, 3))):
+        mates.append((float(rng.uniform(-hl, hl)), float(rng.uniform(-hw, hw))))
+    opps = [(float(rng.uniform(-hl, hl)), float(rng.uniform(-hw, hw))) for _ in range(3)]
+    keeper = None
+    if rng.random() < 0.7:  # a keeper on its line in front of the goal
+        opps.append((hl - 0.2, float(rng.uniform(-0.5, 0.5))))
+        keeper = len(opps) - 1
+    speed = float(rng.choice([0.25, 0.5]))
+    model = ref.Model("deceleration", deceleration=decel) if decel else ref.Model()
+    problem = rt.TeamProblem(
+        ball, tuple(mates), tuple(opps), keeper, tuple(kick_lengths), robot_speed=speed,
+        model=model, geo=SMALL,
+    )
+    ball_model = BallModel("deceleration", deceleration=decel) if decel else BallModel()
+    params = PlannerParams(robot_speed=speed, ball_model=ball_model)
+    return problem, {"params": params, "ball": ball, "mates": mates, "opps": opps, "keeper": keeper}
+
+
+@cache
+def _reference(seed: int, lengths: tuple[float, ...], decel: float | None):
+    return rt.optimum(_random_problem(seed, lengths, decel)[0])
+
+
+CASES = [
+    (seed, lengths, decel)
+    for seed, (lengths, decel) in enumerate(
+        [((1.0,), None), ((0.5, 1.0), None), ((1.0,), 0.5), ((0.55, 1.25), 0.8)] * 2
+    )
+]
+
+
+@pytest.mark.parametrize("heuristic", ["admissible", "zero"])
+@pytest.mark.parametrize("seed,lengths,decel", CASES)
+def test_team_plan_is_the_reference_optimum(seed, lengths, decel, heuristic) -> None:
+    problem, d = _random_problem(seed, lengths, decel)
+    expected = _reference(seed, lengths, decel)
+    planner = TeamPlanner(
+        kick_types_from_lengths(lengths), d["params"], SMALL_FIELD, heuristic=heuristic
+    )
+    plan = planner.plan(d["ball"], d["mates"], d["opps"], d["keeper"])
+    if expected is None:
+        assert plan.status == "no_path"
+        return
+    lost, zones, time_s = expected
+    assert plan.ok
+    assert (plan.lost_receptions, plan.zones) == (lost, zones)
+    assert plan.cost == pytest.approx(time_s, abs=1e-9, rel=0)
+    # The plan's kicks chain: each starts when the last one's receiver has the ball.
+    assert plan.kicks[0].kick_time_s == pytest.approx(
+        min(rt._walk_time(problem, mx, my, *plan.kicks[0].from_xy) for mx, my in d["mates"]),
+        abs=1e-12,
+    )
+    for a, b in zip(plan.kicks, plan.kicks[1:]):
+        assert b.from_xy == a.to_xy and b.kicker == a.receiver
+        assert b.kick_time_s >= a.arrival_time_s
+    assert plan.kicks[-1].goal and plan.kicks[-1].receiver is None
+
+
+def test_reference_cases_cover_risky_and_safe_optima() -> None:
+    """The cases above include plans that must take a risk and plans that need none."""
+    risks = []
+    for seed, lengths, decel in CASES:
+        best = _reference(seed, lengths, decel)
+        assert best is not None
+        risks.append(best[0] + best[1])
+    assert min(risks) == 0 and max(risks) > 0
