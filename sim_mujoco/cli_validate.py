@@ -74,7 +74,7 @@ def add_parser(subparsers: Any) -> argparse.ArgumentParser:
         "--strategy",
         dest="strategies",
         metavar="S",
-        help="comma-separated strategies: planning, reactive, forward, expert (default planning; "
+        help="comma-separated strategies: planning, reactive, forward, expert, team (default planning; "
         "the embedded default run: planning,forward)",
     )
     sel.add_argument("--expert-table", metavar="PATH", help="the expert strategy's table")

@@ -68,11 +68,7 @@ def receiver_time(p: TeamProblem, x: float, y: float) -> tuple[float, bool]:
     ours = min(_walk_time(p, mx, my, x, y) for mx, my in p.teammates)
     theirs = math.inf
     for k, (ox, oy) in enumerate(p.opponents):
-        t = (
-            _keeper_time(p, ox, oy, x, y)
-            if k == p.keeper
-            else _walk_time(p, ox, oy, x, y)
-        )
+        t = _keeper_time(p, ox, oy, x, y) if k == p.keeper else _walk_time(p, ox, oy, x, y)
         theirs = min(theirs, t)
     return ours, theirs < ours - 1e-12
 

@@ -41,8 +41,14 @@ def _random_problem(seed: int, kick_lengths, decel: float | None) -> tuple[rt.Te
     speed = float(rng.choice([0.25, 0.5]))
     model = ref.Model("deceleration", deceleration=decel) if decel else ref.Model()
     problem = rt.TeamProblem(
-        ball, tuple(mates), tuple(opps), keeper, tuple(kick_lengths), robot_speed=speed,
-        model=model, geo=SMALL,
+        ball,
+        tuple(mates),
+        tuple(opps),
+        keeper,
+        tuple(kick_lengths),
+        robot_speed=speed,
+        model=model,
+        geo=SMALL,
     )
     ball_model = BallModel("deceleration", deceleration=decel) if decel else BallModel()
     params = PlannerParams(robot_speed=speed, ball_model=ball_model)

@@ -95,8 +95,8 @@ def add_parser(subparsers: argparse._SubParsersAction) -> argparse.ArgumentParse
         "--out",
         metavar="DIR",
         default=None,
-        help="write results.json, results.jsonl, summary.json, table.md, success.png "
-        "and game_planning_vs_expert.png here",
+        help="write results.json, results.jsonl, summary.json, table.md, success.png, "
+        "game_planning_vs_expert.png and (with team and another strategy) paired.md here",
     )
     p.add_argument("--json", action="store_true", help="print the SPEC section 6 summary as JSON")
     p.set_defaults(func=run)
@@ -264,6 +264,10 @@ def _write_reports(out: Path, cfg: Any, records, summary, tables) -> None:
     (out / "summary.json").write_text(json.dumps(summary, indent=1) + "\n")
     (out / "table.md").write_text(table_markdown(summary, cfg))
     plot_success(summary, cfg, out / "success.png")
+    if "team" in cfg.strategies and len(cfg.strategies) > 1:
+        from kickplan.game.paired import paired_markdown
+
+        (out / "paired.md").write_text(paired_markdown(records, cfg, "team"))
     if "planning" in cfg.strategies and "expert" in cfg.strategies:
         kind = "attack" if "attack" in cfg.layouts else cfg.layouts[0]
         L = 4.0 if 4.0 in cfg.kick_lengths else float(cfg.kick_lengths[-1])

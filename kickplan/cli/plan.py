@@ -11,6 +11,7 @@ from pathlib import Path
 from typing import Any, TextIO
 
 from kickplan.cli.common import add_ball_model_option, resolve_ball_model
+from kickplan.cli.plan_team import PLANNERS, TeamPlannerCache, format_team_plan, team_heuristic
 from kickplan.data import EXAMPLE_SCENARIO, data_path
 from kickplan.errors import InvalidInput, KickplanError
 from kickplan.plan import Plan
@@ -23,6 +24,7 @@ EXAMPLES = """examples:
   kickplan plan --example --plot plan.png      # the bundled example scenario, with its picture
   kickplan plan scenario.json --json            # one JSON object (SPEC section 4)
   kickplan plan --batch scenarios.jsonl --json  # one result per input line
+  kickplan plan --example --planner team        # the team planner (receivers, opponents, waiting)
 """
 
 
@@ -42,7 +44,19 @@ def add_parser(subparsers: Any) -> argparse.ArgumentParser:
     p.add_argument("scenario", nargs="?", help="scenario JSON file (SPEC section 4)")
     p.add_argument("--example", action="store_true", help="plan the bundled example scenario")
     p.add_argument(
-        "--heuristic", choices=HEURISTICS, default="paper", help="A* heuristic (default: paper)"
+        "--planner",
+        choices=PLANNERS,
+        default="paper",
+        help="paper: the paper's A* (SPEC sections 2-3); team: the team planner, which times "
+        "every kick by when its receiver gets there and counts opponents on every kick "
+        "(default: paper)",
+    )
+    p.add_argument(
+        "--heuristic",
+        choices=HEURISTICS,
+        default=None,
+        help="A* heuristic (default: paper; with --planner team: admissible, and paper is "
+        "not available)",
     )
     p.add_argument("--json", action="store_true", help="print one JSON object per plan")
     p.add_argument(
@@ -92,10 +106,11 @@ def format_plan(plan: Plan, scenario: Scenario) -> str:
 class _PlannerCache:
     """One Planner per (kick lengths, params, heuristic): a batch reuses them."""
 
-    def __init__(self, heuristic: str, ball_model: str | None) -> None:
+    def __init__(self, heuristic: str, ball_model: str | None, planner: str = "paper") -> None:
         self.heuristic = heuristic
         self.ball_model = ball_model
         self._cache: dict[Any, Planner] = {}
+        self.team = TeamPlannerCache(team_heuristic(heuristic)) if planner == "team" else None
 
     def scenario(self, scenario: Scenario) -> Scenario:
         params = resolve_ball_model(self.ball_model, scenario.params)
@@ -105,12 +120,14 @@ class _PlannerCache:
             else scenario
         )
 
-    def plan(self, scenario: Scenario) -> Plan:
+    def plan(self, scenario: Scenario) -> Any:
+        if self.team is not None:
+            return self.team.plan(scenario)
         key = (scenario.kick_lengths, scenario.params, scenario.field)
         planner = self._cache.get(key)
         if planner is None:
             planner = Planner(
-                scenario.kick_lengths, scenario.params, scenario.field, self.heuristic
+                scenario.kick_lengths, scenario.params, scenario.field, self.heuristic or "paper"
             )
             self._cache[key] = planner
         return planner.plan_scenario(scenario)
@@ -159,7 +176,7 @@ def _run_batch(args: argparse.Namespace, cache: _PlannerCache) -> int:
 
 
 def run(args: argparse.Namespace) -> int:
-    cache = _PlannerCache(args.heuristic, args.ball_model)
+    cache = _PlannerCache(args.heuristic, args.ball_model, args.planner)
     if args.batch:
         if args.scenario or args.example or args.plot:
             raise InvalidInput("--batch", "takes no SCENARIO, --example or --plot")
@@ -176,6 +193,8 @@ def run(args: argparse.Namespace) -> int:
     plan = cache.plan(scenario)
     if args.json:
         print(json.dumps(plan.to_dict()))
+    elif cache.team is not None:
+        print(format_team_plan(plan, scenario))
     else:
         print(format_plan(plan, scenario))
     if args.plot:

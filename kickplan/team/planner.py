@@ -202,6 +202,7 @@ class TeamPlanner:
         kind, speed, decel, drag = p.ball_model.kernel_args()
         field_opps = opps if keeper < 0 else np.delete(opps, keeper, axis=0)
         keeper_x = float(opps[keeper, 0]) if keeper >= 0 else 0.0
+        inv_vmax = self._inv_vmax
         t0 = time.perf_counter()
         start_ready, kicker = self._start_ready(grid.centre(si, sj), mates)
         found, risk, cost, expanded, states, offs, ready, receiver, contested = team_search(
@@ -234,7 +235,7 @@ class TeamPlanner:
             keeper >= 0,
             p.opponent_radius,
             TEAM_HEURISTIC_CODES[self.heuristic],
-            self._inv_vmax,
+            inv_vmax,
             kind,
             speed,
             decel,

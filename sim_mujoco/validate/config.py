@@ -17,8 +17,8 @@ __all__ = ["ValidateConfig", "RUNNERS", "STRATEGIES"]
 #: it produces says so in its first line). ``module:<name>`` plugs in any module
 #: with ``play(spec, config) -> GameOutput`` (the runner interface).
 RUNNERS = ("physics", "synthetic")
-#: The strategies of ``kickplan evaluate`` (SPEC section 5).
-STRATEGIES = ("planning", "reactive", "forward", "expert")
+#: The strategies of ``kickplan evaluate`` (SPEC section 5, and the team planner).
+STRATEGIES = ("planning", "reactive", "forward", "expert", "team")
 
 
 @dataclass(frozen=True)
