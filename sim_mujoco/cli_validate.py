@@ -74,8 +74,8 @@ def add_parser(subparsers: Any) -> argparse.ArgumentParser:
         "--strategy",
         dest="strategies",
         metavar="S",
-        help="comma-separated strategies: planning, reactive, forward, expert, team (default planning; "
-        "the embedded default run: planning,forward)",
+        help="comma-separated strategies: planning, reactive, forward, expert, team "
+        "(default planning; the embedded default run: planning,forward)",
     )
     sel.add_argument("--expert-table", metavar="PATH", help="the expert strategy's table")
     pl = p.add_argument_group("planner and models")
