@@ -13,7 +13,7 @@ the team rules are written again from the team planner's documented model:
 * a reception is lost when an opponent's time to the target is strictly smaller
   than our first receiver's (by more than 1e-12 s); zones are counted on the
   ball's travelled segment against every opponent where it stands for the first
-  kick, and against the field opponents plus the keeper at (its x, the kicking
+  kick (that segment shifted to start at the ball itself, where the game kicks from), and against the field opponents plus the keeper at (its x, the kicking
   cell's y clamped to the mouth) for later kicks.
 
 The whole graph is built as Python adjacency lists (one entry per edge), and the
@@ -80,14 +80,19 @@ def _zones(p: TeamProblem, e: dict, first: bool) -> np.ndarray:
     else:
         centres = [q for k, q in enumerate(p.opponents) if k != p.keeper]
     count = np.zeros(len(e["ell"]), dtype=np.int64)
+    x0, y0, ex, ey = e["x0"], e["y0"], e["ex"], e["ey"]
+    if first:  # the first kick leaves from the ball itself, not from its cell centre
+        sx, sy = p.geo.centre(*p.geo.snap(*p.ball))
+        dx, dy = p.ball[0] - sx, p.ball[1] - sy
+        x0, y0, ex, ey = x0 + dx, y0 + dy, ex + dx, ey + dy
     for ox, oy in centres:
-        d = ref.segment_point_distance(e["x0"], e["y0"], e["ex"], e["ey"], ox, oy)
+        d = ref.segment_point_distance(x0, y0, ex, ey, ox, oy)
         count += d <= p.opponent_radius
     if p.keeper is not None and not first:
         ghw = p.geo.goal_half_width
         kx = p.opponents[p.keeper][0]
         ky = np.clip(e["y0"], -ghw, ghw)  # the keeper tracks the kicking cell's y
-        d = ref.segment_point_distance(e["x0"], e["y0"], e["ex"], e["ey"], kx, ky)
+        d = ref.segment_point_distance(x0, y0, ex, ey, kx, ky)
         count += d <= p.opponent_radius
     return count
 

@@ -214,6 +214,8 @@ class TeamPlanner:
             si,
             sj,
             start_ready,
+            ball_xy[0] - grid.centre(si, sj)[0],
+            ball_xy[1] - grid.centre(si, sj)[1],
             ring.di,
             ring.dj,
             ring.length,
@@ -247,6 +249,7 @@ class TeamPlanner:
                 "no_path", math.inf, 0.0, 0, 0, (), int(expanded), plan_ms, kicker, self.heuristic
             )
         kicks = self._kicks(
+            ball_xy,
             states,
             offs,
             si,
@@ -285,6 +288,7 @@ class TeamPlanner:
 
     def _kicks(
         self,
+        ball_xy: tuple[float, float],
         states: np.ndarray,
         offs: np.ndarray,
         si: int,
@@ -324,14 +328,27 @@ class TeamPlanner:
             else:
                 travelled = ell
                 end_x, end_y = x1, y1
+            sx, sy = x0, y0
             if k == 0:
+                # The first kick leaves from the ball itself (the game kicks from there).
                 zx, zy = opps[:, 0], opps[:, 1]
+                sx, sy = ball_xy
             else:
                 zx, zy = field_opps[:, 0], field_opps[:, 1]
                 if keeper >= 0:
                     zx = np.append(zx, opps[keeper, 0])
                     zy = np.append(zy, min(max(y0, -ghw), ghw))
-            zones = int(count_zones(x0, y0, end_x, end_y, zx.copy(), zy.copy(), p.opponent_radius))
+            zones = int(
+                count_zones(
+                    sx,
+                    sy,
+                    end_x + (sx - x0),
+                    end_y + (sy - y0),
+                    zx.copy(),
+                    zy.copy(),
+                    p.opponent_radius,
+                )
+            )
             arrival = kick_time + model.travel_time(ell, travelled)
             if is_goal:
                 rec, lost, next_kick = None, False, arrival

@@ -145,6 +145,8 @@ def team_search(
     start_i,
     start_j,
     start_ready,
+    ball_dx,
+    ball_dy,
     off_di,
     off_dj,
     off_len,
@@ -174,7 +176,9 @@ def team_search(
 ):
     """Search from the start cell to the goal.
 
-    ``first_z*``: the opponents where they stand (zones of the first kick).
+    ``first_z*``: the opponents where they stand (zones of the first kick, whose
+    segment is shifted by (``ball_dx``, ``ball_dy``), the ball's offset from its
+    cell centre: the kick leaves from the ball itself, not from the centre).
     ``later_z*``: the field opponents where they stand; for later kicks the
     keeper (if ``has_keeper``) is added on its line x = ``keeper_x`` at the
     kicking cell's y clamped to the goal mouth (it tracks the ball).
@@ -269,6 +273,9 @@ def team_search(
             )
         zx = near_x[:nz]
         zy = near_y[:nz]
+        # Zone tests of the first kick start at the ball; later kicks at the cell centre.
+        sdx = ball_dx if s == start else 0.0
+        sdy = ball_dy if s == start else 0.0
         for o in range(n_off):
             ti = ci + off_di[o]
             tj = cj + off_dj[o]
@@ -298,7 +305,7 @@ def team_search(
                 # Zones only add risk: count them only when the label could still improve.
                 if r > risk[child] or (r == risk[child] and kick_t >= g[child]):
                     continue
-                r += count_zones(x0, y0, x1, y1, zx, zy, opponent_radius)
+                r += count_zones(x0 + sdx, y0 + sdy, x1 + sdx, y1 + sdy, zx, zy, opponent_radius)
                 if r < risk[child] or (r == risk[child] and kick_t < g[child]):
                     g[child] = kick_t
                     risk[child] = r
@@ -323,7 +330,9 @@ def team_search(
                 if rs > risk[goal] or (rs == risk[goal] and at >= g[goal]):
                     continue
                 xc = x0 + t * (x1 - x0)
-                r = rs + count_zones(x0, y0, xc, yc, zx, zy, opponent_radius)
+                r = rs + count_zones(
+                    x0 + sdx, y0 + sdy, xc + sdx, yc + sdy, zx, zy, opponent_radius
+                )
                 if r < risk[goal] or (r == risk[goal] and at < g[goal]):
                     g[goal] = at
                     risk[goal] = r
