@@ -13,7 +13,8 @@ the team rules are written again from the team planner's documented model:
 * a reception is lost when an opponent's time to the target is strictly smaller
   than our first receiver's (by more than 1e-12 s); zones are counted on the
   ball's travelled segment against every opponent where it stands for the first
-  kick (that segment shifted to start at the ball itself, where the game kicks from), and against the field opponents plus the keeper at (its x, the kicking
+  kick (that segment shifted to start at the ball itself, where the game kicks
+  from), and against the field opponents plus the keeper at (its x, the kicking
   cell's y clamped to the mouth) for later kicks.
 
 The whole graph is built as Python adjacency lists (one entry per edge), and the

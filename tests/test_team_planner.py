@@ -1,0 +1,174 @@
+"""The team planner's API: a hand-written game, determinism, kick types, bad input."""
+
+from __future__ import annotations
+
+import math
+import re
+
+import numpy as np
+import pytest
+
+from kickplan import InvalidInput, KickType, PlannerParams, TeamPlanner
+from kickplan.game import Game, GameConfig, Layout, make_layout, make_policy, play
+from kickplan.team import DEFAULT_KICK_TYPES, kick_types_from_lengths
+
+EXAMPLE = {
+    "ball": (-3.0, 0.2),
+    "teammates": [(-3.2, 0.2), (0.0, 1.5), (0.0, -1.5)],
+    "opponents": [(-3.8, 0.0), (0.5, 0.0), (2.0, -1.0), (4.3, 0.0)],
+    "goalkeeper": 3,
+}
+
+
+def _blocked_layout() -> Layout:
+    """Our kicker at the ball on (-3, 0), our receiver 4 m ahead on (1, 0), and one
+    opponent standing on the straight line between them at (-1, 0) (plus their keeper).
+
+    ``planning`` (the paper's A*) only doubles the first kick's travel time through a
+    zone, and its heuristic prices a kick by the receiver's walk to where it lands: the
+    kick straight at the receiver, through the blocking opponent, scores 12.25 against
+    12.35 for the best kick round it, so it kicks into the opponent. ``team`` counts the
+    zone as a risk (one lost pass-through draw ends the game), so it passes 0.5 m to
+    the side of the receiver, who is there first, and shoots from there past the keeper.
+    The game is played with ``pass_through_probability = 0``: a zone always stops the
+    ball, so the outcome does not depend on a draw.
+    """
+    return Layout(
+        "attack",
+        0,
+        ball=(-3.0, 0.0),
+        teammates=((-3.2, 0.0), (1.0, 0.0)),
+        opponents=((-1.0, 0.0), (4.3, 0.0)),
+        goalkeeper=1,
+        teammate_headings=(0.0, 0.0),
+        opponent_headings=(math.pi, math.pi),
+    )
+
+
+def test_team_passes_round_a_blocking_opponent_and_planning_kicks_into_it() -> None:
+    config = GameConfig(pass_through_probability=0.0)
+    results = {}
+    for name in ("planning", "team"):
+        game = Game(config, _blocked_layout(), np.random.default_rng(0))
+        results[name] = play(game, make_policy(name, 4.0, config.params))
+    planning, team = results["planning"], results["team"]
+    assert (planning.outcome, planning.cause, planning.kicks) == ("interception", "zone", 1)
+    assert planning.log[0].interceptor == 0  # the blocking opponent
+    assert (team.outcome, team.kicks, team.intersected) == ("goal", 2, 0)
+    first = team.log[0]
+    assert first.zones == 0 and first.to_xy[1] == pytest.approx(-0.5)
+
+
+def test_the_plan_names_type_kicker_and_receiver_of_every_kick() -> None:
+    plan = TeamPlanner().plan(**EXAMPLE)
+    assert plan.ok and plan.success_probability == 1.0
+    assert [k.kick_type for k in plan.kicks] == ["strong", "strong"]
+    assert [(k.kicker, k.receiver) for k in plan.kicks] == [(0, 1), (1, None)]
+    assert plan.kicks[0].kick_time_s == pytest.approx((math.hypot(0.25, 0.05) - 0.2) / 0.25)
+    assert plan.cost == plan.kicks[-1].arrival_time_s
+    d = plan.to_dict()
+    assert d["planner"] == "team" and d["kicks"][0]["type"] == "strong"
+    assert d["kicks"][1]["receiver"] is None and d["kicks"][1]["goal"] is True
+
+
+def test_one_search_mixes_kick_types() -> None:
+    """Ball at the centre spot, our receiver 2 m ahead on (2, 0), nobody else.
+
+    Neither ring reaches the goal 4.5 m away. With the strong kick only, the ball
+    rests 4 m ahead at 4 s and waits for the receiver's 1.8 m walk (7.2 s) before
+    the shot. With both types, a short pass reaches the receiver where it stands
+    (2 s) and the strong kick scores from there (2.45 m more): the plan is
+    short, then strong, and it is faster.
+    """
+    args = {"ball": (0.0, 0.0), "teammates": [(-0.2, 0.0), (2.0, 0.0)], "opponents": []}
+    strong_only = TeamPlanner(kick_types=(KickType("strong", 4.0),)).plan(**args)
+    both = TeamPlanner(kick_types=DEFAULT_KICK_TYPES).plan(**args)
+    assert [k.kick_type for k in both.kicks] == ["short", "strong"]
+    assert both.kicks[0].receiver == 1 and both.kicks[1].kicker == 1
+    assert {k.kick_type for k in strong_only.kicks} == {"strong"}
+    assert strong_only.kicks[1].kick_time_s == pytest.approx(1.8 / 0.25, abs=0.5)
+    assert both.cost < strong_only.cost - 2.0
+
+
+def test_same_input_same_plan() -> None:
+    planner = TeamPlanner()
+    rng = np.random.default_rng(3)
+    for k in range(6):
+        lay = make_layout("random" if k % 2 else "attack", k, 5)
+        a = planner.plan(lay.ball, lay.teammates, lay.opponents, lay.goalkeeper)
+        b = TeamPlanner().plan(lay.ball, lay.teammates, lay.opponents, lay.goalkeeper)
+        assert a.kicks == b.kicks and a.cost == b.cost and a.expanded == b.expanded
+        noisy = np.asarray(lay.teammates) + rng.normal(0, 1e-3, (len(lay.teammates), 2))
+        c = planner.plan(lay.ball, noisy.tolist(), lay.opponents, lay.goalkeeper)
+        assert c.ok  # a nearby input still plans
+
+
+def test_team_strategy_replays_identically() -> None:
+    config = GameConfig()
+    outcomes = []
+    for _ in range(2):
+        game = Game(config, make_layout("attack", 3, 0), np.random.default_rng(9))
+        outcomes.append(play(game, make_policy("team", 4.0)).to_dict())
+    assert outcomes[0] == outcomes[1]
+
+
+def test_deceleration_model_plans_with_its_travel_times() -> None:
+    params = PlannerParams().with_ball_model(
+        PlannerParams().ball_model.__class__("deceleration", deceleration=0.5)
+    )
+    plan = TeamPlanner(params=params).plan(**EXAMPLE)
+    assert plan.ok
+    for k in plan.kicks:
+        expected = params.ball_model.travel_time(k.length, k.travelled)
+        assert k.arrival_time_s - k.kick_time_s == pytest.approx(expected, abs=1e-12)
+
+
+@pytest.mark.parametrize(
+    "kwargs,field",
+    [
+        ({"kick_types": ()}, "kick_types"),
+        ({"kick_types": (KickType("a", 2.0), KickType("a", 4.0))}, "kick_types[1]"),
+        ({"kick_types": ("4m",)}, "kick_types[0]"),
+        ({"heuristic": "paper"}, "heuristic"),
+        ({"reach": -0.1}, "reach"),
+        ({"reach": float("nan")}, "reach"),
+        ({"pass_through_probability": 1.5}, "pass_through_probability"),
+    ],
+)
+def test_bad_planner_settings_name_their_field(kwargs: dict, field: str) -> None:
+    with pytest.raises(InvalidInput) as exc:
+        TeamPlanner(**kwargs)
+    assert exc.value.field == field
+
+
+@pytest.mark.parametrize(
+    "length,message",
+    [(0.1, "must lie in [0.2, 9.0] m"), (float("inf"), "must lie"), ("4", "must be a number")],
+)
+def test_bad_kick_type_length(length, message: str) -> None:
+    with pytest.raises(InvalidInput, match=re.escape(message)) as exc:
+        KickType("strong", length)
+    assert exc.value.field == "kick_types.strong.length_m"
+
+
+@pytest.mark.parametrize(
+    "change,field",
+    [
+        ({"ball": (float("nan"), 0.0)}, "ball"),
+        ({"ball": (9.0, 0.0)}, "ball"),
+        ({"teammates": []}, "teammates"),
+        ({"teammates": [(-3.2, 0.2), (0.0, 9.0)]}, "teammates[1]"),
+        ({"opponents": [(0.0, 0.0), (1.0,)]}, "opponents[1]"),
+        ({"goalkeeper": 4}, "goalkeeper"),
+        ({"goalkeeper": True}, "goalkeeper"),
+        ({"goalkeeper": -1}, "goalkeeper"),
+    ],
+)
+def test_bad_positions_name_their_field(change: dict, field: str) -> None:
+    with pytest.raises(InvalidInput) as exc:
+        TeamPlanner().plan(**{**EXAMPLE, **change})
+    assert exc.value.field == field
+
+
+def test_kick_types_from_lengths_names_them() -> None:
+    assert [t.name for t in kick_types_from_lengths((2.0, 4.0))] == ["2m", "4m"]
