@@ -120,7 +120,7 @@ def test_strategies_through_the_env_are_evaluates_games(kind, length):
     cfg = EvalConfig(games=games, seed=seed, layouts=(kind,), kick_lengths=(length,))
     evaluated = run_tasks(cfg, workers=1)
     keys = ("outcome", "cause", "kicks", "time_s", "possession", "intersected")
-    for strategy in ("planning", "reactive", "forward", "expert"):
+    for strategy in ("planning", "reactive", "forward", "expert", "team"):
         env = KickPlan2DEnv(layout=kind, kick_lengths=(length,), length_trim=True)
         got = play_strategy(env, StrategyPolicy(strategy, env), seed, games)
         want = [r for r in evaluated if r["strategy"] == strategy]
