@@ -21,8 +21,16 @@ the subprocesses):
 4. ``kickplan plan --batch`` on the N scenarios against the in-process API time plus
    the start of ``python -c "import kickplan.cli.main"``.
 
+5. The team planner (``kickplan.TeamPlanner``, issue 16) on the same layouts, with
+   their goalkeeper: kick types {4}, {2} and the full default set {strong 4 m,
+   short 2 m}, heuristics ``admissible`` and ``zero``; the same columns, plus the
+   share of plans that must take a risk (their search first proves that no
+   risk-free plan exists), and ``Planner`` ``paper`` {4} timed again in the same
+   run as the peer.
+
 Targets (from the issue): p50 <= 0.5 ms (4 m), <= 2 ms ({2}, {2, 4}); p99 <= 5 ms;
-networkx ratio >= 100x; first plan in a new process <= 1.5 s.
+networkx ratio >= 100x; first plan in a new process <= 1.5 s. Team (issue 16):
+p50 <= 1 ms and p99 <= 5 ms for 4 m kicks, p50 <= 3 ms for the full kick set.
 """
 
 from __future__ import annotations
@@ -46,13 +54,18 @@ sys.path.insert(0, str(ROOT / "tests"))  # the SPEC reference graph
 import networkx as nx  # noqa: E402
 import reference_graph as ref  # noqa: E402
 
-from kickplan import Planner  # noqa: E402
+from kickplan import Planner, TeamPlanner  # noqa: E402
+from kickplan.team import DEFAULT_KICK_TYPES, kick_types_from_lengths  # noqa: E402
 
 KICK_SETS = ((4.0,), (2.0,), (2.0, 4.0))
 P50_TARGET_MS = {(4.0,): 0.5, (2.0,): 2.0, (2.0, 4.0): 2.0}
 P99_TARGET_MS = 5.0
 RATIO_TARGET = 100.0
 FIRST_PLAN_TARGET_S = 1.5
+TEAM_SETS = (("{4}", kick_types_from_lengths((4.0,))), ("{2}", kick_types_from_lengths((2.0,))),
+             ("{4, 2} default", DEFAULT_KICK_TYPES))  # fmt: skip
+TEAM_P50_TARGET_MS = {"{4}": 1.0, "{4, 2} default": 3.0}
+TEAM_P99_TARGET_MS = {"{4}": 5.0}
 
 
 # --------------------------------------------------------------------------------------
@@ -227,6 +240,73 @@ def time_cli_batch(scen: list[dict], repeats: int = 5) -> dict:
 # --------------------------------------------------------------------------------------
 
 
+def team_layouts(n: int, seed: int) -> list:
+    """The layouts of :func:`scenarios`, kept whole: the team planner reads their keeper."""
+    from kickplan.game.layouts import make_layout
+
+    return [make_layout("random" if k % 2 == 0 else "attack", k // 2, seed) for k in range(n)]
+
+
+def time_team(kick_types, heuristic: str, layouts: list, warmup: int = 50) -> dict:
+    planner = TeamPlanner(kick_types=kick_types, heuristic=heuristic)
+    for lay in layouts[:warmup]:
+        planner.plan(lay.ball, lay.teammates, lay.opponents, lay.goalkeeper)
+    plan_ms, wall_ms, expanded, risky = [], [], [], []
+    for lay in layouts:
+        t0 = time.perf_counter()
+        plan = planner.plan(lay.ball, lay.teammates, lay.opponents, lay.goalkeeper)
+        wall_ms.append((time.perf_counter() - t0) * 1e3)
+        plan_ms.append(plan.plan_ms)
+        expanded.append(plan.expanded)
+        risky.append(plan.lost_receptions > 0 or plan.zones > 0)
+    return {"plan_ms": plan_ms, "wall_ms": wall_ms, "expanded": expanded, "risky": risky}
+
+
+def print_team(n: int, seed: int) -> None:
+    layouts = team_layouts(n, seed)
+    print(f"5. TeamPlanner.plan after warm-up on the same {n} layouts (times in ms)")
+    print(
+        f"{'kick types':<16}{'heuristic':<11}{'plan_ms p50':>12}{'p99':>8}{'wall p50':>10}"
+        f"{'p99':>8}{'max':>8}{'exp p50':>9}{'p99':>7}{'risky':>7}   targets (wall)"
+    )
+    peer = time_kickplan((4.0,), "paper", scenarios(n, seed)[0])
+    for name, types in TEAM_SETS:
+        for heur in ("admissible", "zero"):
+            if heur == "zero" and name != "{4}":
+                continue  # Dijkstra on the larger rings adds nothing but minutes
+            r = time_team(types, heur, layouts)
+            w50, w99 = pct(r["wall_ms"], 50), pct(r["wall_ms"], 99)
+            targets = []
+            if heur == "admissible" and name in TEAM_P50_TARGET_MS:
+                targets.append(
+                    f"p50 <= {TEAM_P50_TARGET_MS[name]} {ok(w50 <= TEAM_P50_TARGET_MS[name])}"
+                )
+            if heur == "admissible" and name in TEAM_P99_TARGET_MS:
+                targets.append(
+                    f"p99 <= {TEAM_P99_TARGET_MS[name]} {ok(w99 <= TEAM_P99_TARGET_MS[name])}"
+                )
+            print(
+                f"{name:<16}{heur:<11}{pct(r['plan_ms'], 50):12.3f}{pct(r['plan_ms'], 99):8.3f}"
+                f"{w50:10.3f}{w99:8.3f}{max(r['wall_ms']):8.2f}{pct(r['expanded'], 50):9.0f}"
+                f"{pct(r['expanded'], 99):7.0f}{100 * np.mean(r['risky']):6.1f}%   "
+                + ", ".join(targets)
+            )
+            safe = [w for w, k in zip(r["wall_ms"], r["risky"]) if not k]
+            hard = [w for w, k in zip(r["wall_ms"], r["risky"]) if k]
+            if heur == "admissible" and hard:
+                print(
+                    f"{'':<27}risk-free plans: wall p50 {pct(safe, 50):.3f} "
+                    f"p99 {pct(safe, 99):.3f}; plans that must take a risk: "
+                    f"p50 {pct(hard, 50):.3f} max {max(hard):.2f}"
+                )
+    print(
+        f"{'peer: Planner':<16}{'paper {4}':<11}{pct(peer['plan_ms'], 50):12.3f}"
+        f"{pct(peer['plan_ms'], 99):8.3f}{pct(peer['wall_ms'], 50):10.3f}"
+        f"{pct(peer['wall_ms'], 99):8.3f}{max(peer['wall_ms']):8.2f}"
+    )
+    print()
+
+
 def ok(flag: bool) -> str:
     return "ok" if flag else "MISSED"
 
@@ -244,6 +324,9 @@ def main() -> None:
     ap.add_argument("--seed", type=int, default=0)
     ap.add_argument("--skip-networkx", action="store_true")
     ap.add_argument("--skip-cli", action="store_true", help="skip the subprocess timings")
+    ap.add_argument(
+        "--team-only", action="store_true", help="only section 5 (the team planner, with its peer)"
+    )
     args = ap.parse_args()
 
     try:
@@ -261,6 +344,9 @@ def main() -> None:
         f"load average {os.getloadavg()[0]:.2f} on {os.cpu_count()} CPUs"
     )
     print()
+    if args.team_only:
+        print_team(len(scen), args.seed)
+        return
     print("1. Planner.plan after warm-up (times in ms)")
     header = (
         f"{'kicks':<9}{'heuristic':<11}{'plan_ms p50':>12}{'p99':>8}{'wall p50':>10}{'p99':>8}"
@@ -308,6 +394,8 @@ def main() -> None:
                     f"   >= {RATIO_TARGET:.0f}x (wall) {ok(n50 / k50 >= RATIO_TARGET)}"
                 )
         print()
+
+    print_team(len(scen), args.seed)
 
     if not args.skip_cli:
         inner, outer = time_first_plan()
