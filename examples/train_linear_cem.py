@@ -12,8 +12,9 @@ each generation draws ``--population`` weight vectors from a Gaussian, plays
 each on the same ``--train-games`` games (fresh ones every generation), and
 refits the Gaussian to the best fifth (the current mean is one of the candidates).
 
-Afterwards the best mean weights, ``planning`` and ``reactive`` (and ``forward``,
-the policy's starting point) play the same ``--test-games`` held-out games
+Afterwards the best mean weights, ``team`` (the team planner, the reference to
+beat), ``planning`` and ``reactive`` (and ``forward``, the policy's starting
+point) play the same ``--test-games`` held-out games
 (``kickplan evaluate --seed <test seed>``'s games, never seen in training) and
 a table compares them.
 """
@@ -183,6 +184,7 @@ def main() -> None:
     print("|------------|-------------------------|--------|-------|--------|-------------|")
     policies = {
         "linear-cem": LinearPolicy(env, weights),
+        "team": StrategyPolicy("team", env),
         "planning": StrategyPolicy("planning", env),
         "reactive": StrategyPolicy("reactive", env),
         "forward": StrategyPolicy("forward", env),

@@ -103,3 +103,25 @@ def test_reference_cases_cover_risky_and_safe_optima() -> None:
         assert best is not None
         risks.append(best[0] + best[1])
     assert min(risks) == 0 and max(risks) > 0
+
+
+@pytest.mark.parametrize("heuristic", ["admissible", "zero"])
+def test_every_shooting_cell_taken_by_an_opponent(heuristic: str) -> None:
+    """Three opponents near the goal are first at every cell a 1 m kick can shoot from:
+    each plan pays a lost reception, the case where ``admissible`` bounds the risk still
+    to come (cells out of shooting range start at one lost reception). Same optimum."""
+    problem = rt.TeamProblem(
+        ball=(-1.5, 0.0),
+        teammates=((-1.7, 0.0), (-1.0, 1.0)),
+        opponents=((1.5, 0.0), (1.4, 0.9), (1.4, -0.9)),
+        keeper=None,
+        kick_lengths=(1.0,),
+        geo=SMALL,
+    )
+    lost, zones, time_s = rt.optimum(problem)
+    assert lost == 1
+    plan = TeamPlanner(
+        kick_types_from_lengths((1.0,)), field=SMALL_FIELD, heuristic=heuristic
+    ).plan(problem.ball, problem.teammates, problem.opponents)
+    assert (plan.lost_receptions, plan.zones) == (lost, zones)
+    assert plan.cost == pytest.approx(time_s, abs=1e-9, rel=0)

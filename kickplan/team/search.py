@@ -19,7 +19,9 @@ the plan's success probability under the game's rules; time breaks ties.
 Heuristic ``admissible``: distance to the goal segment over the fastest launch
 speed of the rings. The ball never moves faster, and the kick time only adds
 waiting, so it never overestimates; it is also consistent (triangle
-inequality), so the first time the goal is popped its label is optimal.
+inequality), so the first time the goal is popped its label is optimal. It
+also bounds the risk still to come (``far_risk`` in :func:`team_search`): the
+heap orders states by (risk + that bound, f), which stays consistent.
 """
 
 from __future__ import annotations
@@ -215,6 +217,7 @@ def team_search(
         if off_len[o] > longest:
             longest = off_len[o]
     zone_reach = longest + opponent_radius + 1e-9
+    shot_reach = longest + 1e-6  # no goal edge starts farther from the goal segment
     n_z = max(first_zx.shape[0], later_zx.shape[0] + 1)
     near_x = np.empty(n_z)
     near_y = np.empty(n_z)
@@ -231,14 +234,54 @@ def team_search(
     size = 0
     counter = 0
 
+    # Risk bound of the admissible heuristic: a goal edge is at most `longest` long, so
+    # only cells within `longest` of the goal segment can shoot. If an opponent is
+    # first at every one of them, every plan pays a lost reception before its shot
+    # unless it shoots from where it is: cells farther away then start at LOSS_RISK.
+    # Without it, such a search would first expand every risk-free state on the field.
+    far_risk = 0
+    if heuristic == 1:
+        far_risk = LOSS_RISK
+        for i in range(nx - 1, -1, -1):  # nearest the goal first: a free cell ends it soon
+            x = x_min + cell * (i + 0.5)
+            if goal_x - x > shot_reach:
+                break
+            for j in range(ny):
+                y = y_min + cell * (j + 0.5)
+                if _goal_distance(x, y, goal_x, goal_half_y) > shot_reach:
+                    continue
+                c = i * ny + j
+                if not known[c]:
+                    ready[c], receiver[c], contested[c] = cell_time(
+                        x,
+                        y,
+                        mate_x,
+                        mate_y,
+                        opp_x,
+                        opp_y,
+                        keeper,
+                        keeper_half_width,
+                        reach,
+                        robot_speed,
+                    )
+                    known[c] = True
+                if not contested[c]:
+                    far_risk = 0
+                    break
+            if far_risk == 0:
+                break
+
     g[start] = start_ready
     risk[start] = 0
     sx = x_min + cell * (start_i + 0.5)
     sy = y_min + cell * (start_j + 0.5)
     h0 = 0.0
+    hr0 = 0
     if heuristic == 1:
-        h0 = _goal_distance(sx, sy, goal_x, goal_half_y) * inv_vmax
-    hr, hf, hc, hs, size = heap_push(hr, hf, hc, hs, size, 0, start_ready + h0, counter, start)
+        d0 = _goal_distance(sx, sy, goal_x, goal_half_y)
+        h0 = d0 * inv_vmax
+        hr0 = far_risk if d0 > shot_reach else 0
+    hr, hf, hc, hs, size = heap_push(hr, hf, hc, hs, size, hr0, start_ready + h0, counter, start)
     counter += 1
     expanded = 0
     found = False
@@ -312,10 +355,14 @@ def team_search(
                     parent[child] = s
                     parent_off[child] = o
                     h = 0.0
+                    r_key = r
                     if heuristic == 1:
-                        h = _goal_distance(x1, y1, goal_x, goal_half_y) * inv_vmax
+                        d1 = _goal_distance(x1, y1, goal_x, goal_half_y)
+                        h = d1 * inv_vmax
+                        if d1 > shot_reach:
+                            r_key += far_risk
                     hr, hf, hc, hs, size = heap_push(
-                        hr, hf, hc, hs, size, r, kick_t + h, counter, child
+                        hr, hf, hc, hs, size, r_key, kick_t + h, counter, child
                     )
                     counter += 1
             elif ti >= nx and x1 > goal_x:
