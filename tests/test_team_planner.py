@@ -8,7 +8,7 @@ import re
 import numpy as np
 import pytest
 
-from kickplan import InvalidInput, KickType, PlannerParams, TeamPlanner
+from kickplan import InvalidInput, KickType, Planner, PlannerParams, TeamPlanner
 from kickplan.game import Game, GameConfig, Layout, make_layout, make_policy, play
 from kickplan.team import DEFAULT_KICK_TYPES, kick_types_from_lengths
 
@@ -24,14 +24,16 @@ def _blocked_layout() -> Layout:
     """Our kicker at the ball on (-3, 0), our receiver 4 m ahead on (1, 0), and one
     opponent standing on the straight line between them at (-1, 0) (plus their keeper).
 
-    ``planning`` (the paper's A*) only doubles the first kick's travel time through a
-    zone, and its heuristic prices a kick by the receiver's walk to where it lands: the
-    kick straight at the receiver, through the blocking opponent, scores 12.25 against
-    12.35 for the best kick round it, so it kicks into the opponent. ``team`` counts the
-    zone as a risk (one lost pass-through draw ends the game), so it passes 0.5 m to
-    the side of the receiver, who is there first, and shoots from there past the keeper.
-    The game is played with ``pass_through_probability = 0``: a zone always stops the
-    ball, so the outcome does not depend on a draw.
+    ``planning`` (the paper's A*, and ``reactive``: the same first kick) tests zones on
+    the segment between cell centres. Its best kick, from the ball's cell centre
+    (-2.95, 0.05) to (1.05, 0.45), passes 0.244 m from the opponent: clear. The game
+    kicks from the ball itself, 5 cm lower and to the left, along that direction, and
+    that path passes 0.199 m from the opponent: inside its 0.2 m zone, so planning
+    kicks into it. ``team`` tests the first kick from the ball itself, sees the zone,
+    passes to (1.0, -0.5), the other side of the receiver, who is there first, and
+    scores from there past the keeper. The game is played with
+    ``pass_through_probability = 0``: a zone always stops the ball, so the outcome
+    does not depend on a draw.
     """
     return Layout(
         "attack",
@@ -54,6 +56,11 @@ def test_team_passes_round_a_blocking_opponent_and_planning_kicks_into_it() -> N
     planning, team = results["planning"], results["team"]
     assert (planning.outcome, planning.cause, planning.kicks) == ("interception", "zone", 1)
     assert planning.log[0].interceptor == 0  # the blocking opponent
+    # The reason: from the ball's cell centre, planning's kick clears the zone.
+    lay = _blocked_layout()
+    paper_plan = Planner((4.0,)).plan(lay.ball, lay.teammates, lay.opponents)
+    assert not paper_plan.kicks[0].intersects
+    assert paper_plan.kicks[0].direction_rad == pytest.approx(planning.log[0].direction_rad)
     assert (team.outcome, team.kicks, team.intersected) == ("goal", 2, 0)
     first = team.log[0]
     assert first.zones == 0 and first.to_xy[1] == pytest.approx(-0.5)
