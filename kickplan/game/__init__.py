@@ -23,6 +23,7 @@ from kickplan.game.strategies import (
     ReactivePolicy,
     make_policy,
 )
+from kickplan.game.team_strategy import TeamPolicy
 
 __all__ = [
     "GameConfig",
@@ -49,5 +50,6 @@ __all__ = [
     "PlanningPolicy",
     "Policy",
     "ReactivePolicy",
+    "TeamPolicy",
     "make_policy",
 ]
