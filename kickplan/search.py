@@ -20,7 +20,7 @@ from numba import njit
 
 from kickplan.ballmodel import travel_time
 
-__all__ = ["astar", "HEURISTIC_CODES", "segment_point_distance"]
+__all__ = ["astar", "HEURISTIC_CODES", "segment_point_distance", "walk_back"]
 
 #: Heuristic names and their kernel codes.
 HEURISTIC_CODES = {"paper": 0, "admissible": 1, "zero": 2}
@@ -86,6 +86,29 @@ def _heap_pop(hf, hc, hs, size):
         hc[k] = c
         hs[k] = s
     return top_s, size
+
+
+@njit(cache=True)
+def walk_back(parent, parent_off, start, goal):
+    """The path from ``start`` to ``goal`` as (state each kick leaves, its ring offset).
+
+    ``parent[s]``/``parent_off[s]``: the state and offset whose edge last set ``s``.
+    """
+    n = 0
+    s = goal
+    while s != start:
+        n += 1
+        s = parent[s]
+    states = np.empty(n, np.int64)
+    offs = np.empty(n, np.int64)
+    s = goal
+    k = n - 1
+    while s != start:
+        states[k] = parent[s]
+        offs[k] = parent_off[s]
+        s = parent[s]
+        k -= 1
+    return states, offs
 
 
 @njit(cache=True)
@@ -278,19 +301,5 @@ def astar(
 
     if not found:
         return False, np.inf, expanded, np.empty(0, np.int64), np.empty(0, np.int64)
-    # Walk back from the goal to the start.
-    n = 0
-    s = goal
-    while s != start:
-        n += 1
-        s = parent[s]
-    states = np.empty(n, np.int64)
-    offs = np.empty(n, np.int64)
-    s = goal
-    k = n - 1
-    while s != start:
-        states[k] = parent[s]
-        offs[k] = parent_off[s]
-        s = parent[s]
-        k -= 1
+    states, offs = walk_back(parent, parent_off, start, goal)
     return True, g[goal], expanded, states, offs

@@ -32,7 +32,7 @@ import numpy as np
 from numba import njit
 
 from kickplan.ballmodel import travel_time
-from kickplan.search import segment_point_distance
+from kickplan.search import segment_point_distance, walk_back
 from kickplan.team.heap import heap_pop, heap_push
 
 __all__ = [
@@ -113,6 +113,16 @@ def cell_time(x, y, mate_x, mate_y, opp_x, opp_y, keeper, goal_half_width, reach
             lost = True
             break
     return best, who, lost
+
+
+@njit(cache=True)
+def _touch(c, x, y, ready, receiver, contested, known, mate_x, mate_y, opp_x, opp_y, keeper,
+           goal_half_width, reach, speed):  # fmt: skip
+    """Fill cell ``c``'s entries (centre x, y) of the lazily computed per-cell arrays."""
+    ready[c], receiver[c], contested[c] = cell_time(
+        x, y, mate_x, mate_y, opp_x, opp_y, keeper, goal_half_width, reach, speed
+    )
+    known[c] = True
 
 
 @njit(cache=True)
@@ -252,19 +262,8 @@ def team_search(
                     continue
                 c = i * ny + j
                 if not known[c]:
-                    ready[c], receiver[c], contested[c] = cell_time(
-                        x,
-                        y,
-                        mate_x,
-                        mate_y,
-                        opp_x,
-                        opp_y,
-                        keeper,
-                        keeper_half_width,
-                        reach,
-                        robot_speed,
-                    )
-                    known[c] = True
+                    _touch(c, x, y, ready, receiver, contested, known, mate_x, mate_y, opp_x,
+                           opp_y, keeper, keeper_half_width, reach, robot_speed)  # fmt: skip
                 if not contested[c]:
                     far_risk = 0
                     break
@@ -329,19 +328,8 @@ def team_search(
                 if closed[child]:
                     continue
                 if not known[child]:
-                    ready[child], receiver[child], contested[child] = cell_time(
-                        x1,
-                        y1,
-                        mate_x,
-                        mate_y,
-                        opp_x,
-                        opp_y,
-                        keeper,
-                        keeper_half_width,
-                        reach,
-                        robot_speed,
-                    )
-                    known[child] = True
+                    _touch(child, x1, y1, ready, receiver, contested, known, mate_x, mate_y,
+                           opp_x, opp_y, keeper, keeper_half_width, reach, robot_speed)  # fmt: skip
                 at = gs + off_time[o]
                 kick_t = at if at >= ready[child] else ready[child]
                 r = rs + LOSS_RISK if contested[child] else rs
@@ -391,18 +379,5 @@ def team_search(
     if not found:
         empty = np.empty(0, np.int64)
         return False, 0, np.inf, expanded, empty, empty, ready, receiver, contested
-    n = 0
-    s = goal
-    while s != start:
-        n += 1
-        s = parent[s]
-    states = np.empty(n, np.int64)
-    offs = np.empty(n, np.int64)
-    s = goal
-    k = n - 1
-    while s != start:
-        states[k] = parent[s]
-        offs[k] = parent_off[s]
-        s = parent[s]
-        k -= 1
+    states, offs = walk_back(parent, parent_off, start, goal)
     return True, risk[goal], g[goal], expanded, states, offs, ready, receiver, contested
