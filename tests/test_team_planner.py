@@ -27,8 +27,8 @@ def _blocked_layout() -> Layout:
     ``planning`` (the paper's A*, and ``reactive``: the same first kick) tests zones on
     the segment between cell centres. Its best kick, from the ball's cell centre
     (-2.95, 0.05) to (1.05, 0.45), passes 0.244 m from the opponent: clear. The game
-    kicks from the ball itself, 5 cm lower and to the left, along that direction, and
-    that path passes 0.199 m from the opponent: inside its 0.2 m zone, so planning
+    kicks from the ball itself, 5 cm behind and 5 cm right of that centre, along that
+    direction, and that path passes 0.199 m from the opponent: inside its 0.2 m zone, so planning
     kicks into it. ``team`` tests the first kick from the ball itself, sees the zone,
     passes to (1.0, -0.5), the other side of the receiver, who is there first, and
     scores from there past the keeper. The game is played with
