@@ -36,12 +36,13 @@ def test_small_evaluation_end_to_end(tmp_path, capsys):
     code, summary, _ = run_json(capsys, "--games", "2", "--seed", "4", "--out", str(out))
     assert code == 0
     setups = summary["setups"]
-    assert len(setups) == 2 * 2 * 4
-    assert [(s["layout"], s["kick_length"], s["strategy"]) for s in setups[:5]] == [
+    assert len(setups) == 2 * 2 * 5  # the paper's four strategies and team
+    assert [(s["layout"], s["kick_length"], s["strategy"]) for s in setups[:6]] == [
         ("random", 2.0, "planning"),
         ("random", 2.0, "reactive"),
         ("random", 2.0, "forward"),
         ("random", 2.0, "expert"),
+        ("random", 2.0, "team"),
         ("random", 4.0, "planning"),
     ]
     for s in setups:
@@ -56,12 +57,13 @@ def test_small_evaluation_end_to_end(tmp_path, capsys):
         "table.md",
         "success.png",
         "game_planning_vs_expert.png",
+        "paired.md",
     ):
         assert (out / name).stat().st_size > 0, name
     doc = json.loads((out / "results.json").read_text())
-    assert doc["complete"] and len(doc["games"]) == 32 and len(doc["layouts"]) == 4
+    assert doc["complete"] and len(doc["games"]) == 40 and len(doc["layouts"]) == 4
     assert doc["layouts"][0]["opponent_goalkeeper"] == 3
-    assert len((out / "results.jsonl").read_text().splitlines()) == 32
+    assert len((out / "results.jsonl").read_text().splitlines()) == 40
     table = (out / "table.md").read_text()
     assert table.index("## Kick length 4 m") < table.index("## Kick length 2 m")
 

@@ -46,12 +46,8 @@ from kickplan.rings import ring_offsets
 from kickplan.scenario import Scenario, validate_positions
 from kickplan.team.kick_types import DEFAULT_KICK_TYPES, KickType, validate_kick_types
 from kickplan.team.plan import TeamKick, TeamPlan
-from kickplan.team.search import (
-    LOSS_RISK,
-    TEAM_HEURISTIC_CODES,
-    count_zones,
-    team_search,
-)
+from kickplan.team.rules import count_zones
+from kickplan.team.search import LOSS_RISK, TEAM_HEURISTIC_CODES, team_search
 
 __all__ = ["TeamPlanner", "TEAM_HEURISTICS", "TeamRing"]
 

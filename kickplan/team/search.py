@@ -26,23 +26,18 @@ heap orders states by (risk + that bound, f), which stays consistent.
 
 from __future__ import annotations
 
-import math
-
 import numpy as np
 from numba import njit
 
 from kickplan.ballmodel import travel_time
-from kickplan.search import segment_point_distance, walk_back
-from kickplan.team.heap import heap_pop, heap_push
 
-__all__ = [
-    "team_search",
-    "cell_time",
-    "arrival_time",
-    "count_zones",
-    "TEAM_HEURISTIC_CODES",
-    "LOSS_RISK",
-]
+# The paper search's goal-segment distance: the heuristic's and the shot range's.
+from kickplan.search import _goal_distance as goal_distance  # noqa: PLC2701
+from kickplan.search import walk_back
+from kickplan.team.heap import heap_pop, heap_push
+from kickplan.team.rules import count_zones, touch, zones_near
+
+__all__ = ["team_search", "TEAM_HEURISTIC_CODES", "LOSS_RISK"]
 
 #: Heuristic names and kernel codes.
 TEAM_HEURISTIC_CODES = {"admissible": 1, "zero": 0}
@@ -52,99 +47,6 @@ TEAM_HEURISTIC_CODES = {"admissible": 1, "zero": 0}
 LOSS_RISK = 1 << 20
 
 _GOAL_EPS = 1e-9  # SPEC: goal-line crossing tolerance at the posts
-_TIE_EPS = 1e-12  # the 2D game's tie margin: an opponent must be strictly first
-
-
-@njit(cache=True)
-def _goal_distance(x, y, goal_x, goal_half_y):
-    dx = goal_x - x
-    if dx < 0.0:
-        dx = 0.0
-    dy = abs(y) - goal_half_y
-    if dy < 0.0:
-        dy = 0.0
-    return math.sqrt(dx * dx + dy * dy)
-
-
-@njit(cache=True)
-def _keeper_time(x, y, kx, ky, goal_half_width, reach, speed):
-    """Time [s] the keeper, held on its line x = kx, needs to come within reach of (x, y)."""
-    dx = abs(x - kx)
-    if dx > reach:
-        return math.inf
-    half = math.sqrt(max(reach * reach - dx * dx, 0.0))
-    lo = max(y - half, -goal_half_width)
-    hi = min(y + half, goal_half_width)
-    if lo > hi:
-        return math.inf
-    return max(lo - ky, ky - hi, 0.0) / speed
-
-
-@njit(cache=True)
-def arrival_time(x, y, rx, ry, reach, speed):
-    """Time [s] a robot at (rx, ry) walking straight needs to come within ``reach`` of (x, y)."""
-    d = math.hypot(rx - x, ry - y) - reach
-    return (d if d > 0.0 else 0.0) / speed
-
-
-@njit(cache=True)
-def cell_time(x, y, mate_x, mate_y, opp_x, opp_y, keeper, goal_half_width, reach, speed):
-    """At (x, y): our first receiver's time [s], its index, and whether an opponent is first.
-
-    Every robot walks straight from where it stands at ``speed`` [m/s] and has
-    the ball once within ``reach`` [m]; the keeper (index ``keeper`` into the
-    opponents, -1 for none) stays on its line. The first index wins a tie among
-    ours; an opponent must be strictly first, as in the 2D game.
-    """
-    best = math.inf
-    who = 0
-    for m in range(mate_x.shape[0]):
-        t = arrival_time(x, y, mate_x[m], mate_y[m], reach, speed)
-        if t < best:
-            best = t
-            who = m
-    lost = False
-    for k in range(opp_x.shape[0]):
-        if k == keeper:
-            t = _keeper_time(x, y, opp_x[k], opp_y[k], goal_half_width, reach, speed)
-        else:
-            t = arrival_time(x, y, opp_x[k], opp_y[k], reach, speed)
-        if t < best - _TIE_EPS:
-            lost = True
-            break
-    return best, who, lost
-
-
-@njit(cache=True)
-def _touch(c, x, y, ready, receiver, contested, known, mate_x, mate_y, opp_x, opp_y, keeper,
-           goal_half_width, reach, speed):  # fmt: skip
-    """Fill cell ``c``'s entries (centre x, y) of the lazily computed per-cell arrays."""
-    ready[c], receiver[c], contested[c] = cell_time(
-        x, y, mate_x, mate_y, opp_x, opp_y, keeper, goal_half_width, reach, speed
-    )
-    known[c] = True
-
-
-@njit(cache=True)
-def count_zones(ax, ay, bx, by, zx, zy, radius):
-    """Opponent zones (centres zx, zy) within ``radius`` (<=) of the segment a–b."""
-    n = 0
-    for k in range(zx.shape[0]):
-        if segment_point_distance(ax, ay, bx, by, zx[k], zy[k]) <= radius:
-            n += 1
-    return n
-
-
-@njit(cache=True)
-def _zones_near(x0, y0, zx, zy, reach_max, out_x, out_y):
-    """Copy the zone centres within ``reach_max`` of (x0, y0) to out_x/out_y; their count."""
-    n = 0
-    for k in range(zx.shape[0]):
-        if math.hypot(zx[k] - x0, zy[k] - y0) <= reach_max:
-            out_x[n] = zx[k]
-            out_y[n] = zy[k]
-            n += 1
-    return n
 
 
 @njit(cache=True)
@@ -258,11 +160,11 @@ def team_search(
                 break
             for j in range(ny):
                 y = y_min + cell * (j + 0.5)
-                if _goal_distance(x, y, goal_x, goal_half_y) > shot_reach:
+                if goal_distance(x, y, goal_x, goal_half_y) > shot_reach:
                     continue
                 c = i * ny + j
                 if not known[c]:
-                    _touch(c, x, y, ready, receiver, contested, known, mate_x, mate_y, opp_x,
+                    touch(c, x, y, ready, receiver, contested, known, mate_x, mate_y, opp_x,
                            opp_y, keeper, keeper_half_width, reach, robot_speed)  # fmt: skip
                 if not contested[c]:
                     far_risk = 0
@@ -277,7 +179,7 @@ def team_search(
     h0 = 0.0
     hr0 = 0
     if heuristic == 1:
-        d0 = _goal_distance(sx, sy, goal_x, goal_half_y)
+        d0 = goal_distance(sx, sy, goal_x, goal_half_y)
         h0 = d0 * inv_vmax
         hr0 = far_risk if d0 > shot_reach else 0
     hr, hf, hc, hs, size = heap_push(hr, hf, hc, hs, size, hr0, start_ready + h0, counter, start)
@@ -305,12 +207,12 @@ def team_search(
         x0 = x_min + cell * (ci + 0.5)
         y0 = y_min + cell * (cj + 0.5)
         if s == start:
-            nz = _zones_near(x0, y0, first_zx, first_zy, zone_reach, near_x, near_y)
+            nz = zones_near(x0, y0, first_zx, first_zy, zone_reach, near_x, near_y)
         else:
             if has_keeper:
                 later_all_x[n_later - 1] = keeper_x
                 later_all_y[n_later - 1] = min(max(y0, -keeper_half_width), keeper_half_width)
-            nz = _zones_near(
+            nz = zones_near(
                 x0, y0, later_all_x[:n_later], later_all_y[:n_later], zone_reach, near_x, near_y
             )
         zx = near_x[:nz]
@@ -328,7 +230,7 @@ def team_search(
                 if closed[child]:
                     continue
                 if not known[child]:
-                    _touch(child, x1, y1, ready, receiver, contested, known, mate_x, mate_y,
+                    touch(child, x1, y1, ready, receiver, contested, known, mate_x, mate_y,
                            opp_x, opp_y, keeper, keeper_half_width, reach, robot_speed)  # fmt: skip
                 at = gs + off_time[o]
                 kick_t = at if at >= ready[child] else ready[child]
@@ -345,7 +247,7 @@ def team_search(
                     h = 0.0
                     r_key = r
                     if heuristic == 1:
-                        d1 = _goal_distance(x1, y1, goal_x, goal_half_y)
+                        d1 = goal_distance(x1, y1, goal_x, goal_half_y)
                         h = d1 * inv_vmax
                         if d1 > shot_reach:
                             r_key += far_risk
