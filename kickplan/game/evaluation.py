@@ -25,6 +25,7 @@ from kickplan.game.config import GameConfig, GameError
 from kickplan.game.expert_builder import build_expert_table, default_config
 from kickplan.game.expert_table import ExpertTable, default_table_path, load_expert_table
 from kickplan.game.layouts import LAYOUT_KINDS, Layout, make_layout, seeded_rng
+from kickplan.game.nearest_possession import nearest_possession
 from kickplan.game.simulator import Game, play
 from kickplan.game.strategies import STRATEGIES, Policy, make_policy
 
@@ -165,7 +166,7 @@ def play_task(
     layout = cfg.layout(task.layout, task.index)
     game = Game(cfg.game, layout, game_rng(cfg.seed, task.layout, task.index))
     result = play(game, policy)
-    return {
+    record = {
         "game": task.game_id,
         "layout": task.layout,
         "layout_index": task.index,
@@ -173,6 +174,9 @@ def play_task(
         "strategy": task.strategy,
         **result.to_dict(),
     }
+    if cfg.game.teammates_follow:  # the definition assumes our robots follow the ball
+        record["possession_nearest"] = nearest_possession(record["log"], layout, cfg.game)
+    return record
 
 
 # -- worker side ------------------------------------------------------------------------
@@ -305,6 +309,10 @@ def summarize(records: Sequence[dict[str, Any]], cfg: EvalConfig) -> dict[str, A
                         "time_s": mean("time_s", won),
                         "kicks": mean("kicks", won),
                         "possession": mean("possession", won),
+                        # The robot nearest the ball is ours (the paper's reading), won games.
+                        "possession_nearest": mean("possession_nearest", won)
+                        if all("possession_nearest" in r for r in won)
+                        else None,
                         "intersected": mean("intersected", rs),
                         "successes": w,
                         "success_ci95": [lo, hi],
