@@ -3,7 +3,8 @@
     python benchmarks/bench_evaluate.py [--workers 2] [--games 100] [--kicks 200000]
 
 Prints the wall time of the default run (2 layouts x 100 games x 2 kick lengths x
-4 strategies = 1600 games, ``--workers`` processes; the target is 60 s on 2 cores)
+5 strategies, the paper's four and team = 2000 games, ``--workers`` processes; the
+target is 60 s on 2 cores)
 and the simulator's kicks per second on one core, with a policy that costs
 nothing (precomputed random kicks), for the gymnasium environment.
 """
