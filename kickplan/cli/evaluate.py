@@ -32,7 +32,7 @@ def _names(text: str) -> tuple[str, ...]:
 def add_parser(subparsers: argparse._SubParsersAction) -> argparse.ArgumentParser:
     p = subparsers.add_parser(
         "evaluate",
-        help="replay the paper's 2D experiment (planning vs reactive, forward, expert)",
+        help="replay the paper's 2D experiment (planning vs reactive, forward, expert; and team)",
         description=(
             "Play the paper's 2D game on generated layouts with each strategy and kick length; "
             "report success rate, time to goal, kicks, possession and kicks through opponent "
@@ -41,8 +41,9 @@ def add_parser(subparsers: argparse._SubParsersAction) -> argparse.ArgumentParse
     )
     p.add_argument(
         "--strategies",
-        default="planning,reactive,forward,expert",
-        help="comma-separated: planning, reactive, forward, expert",
+        default="planning,reactive,forward,expert,team",
+        help="comma-separated: planning, reactive, forward, expert, team (the team planner, "
+        "beyond the paper)",
     )
     p.add_argument("--layouts", default="random,attack", help="comma-separated: random, attack")
     p.add_argument(
@@ -110,8 +111,9 @@ def add_parser(subparsers: argparse._SubParsersAction) -> argparse.ArgumentParse
         metavar="DIR",
         type=output_dir,
         default=None,
-        help="write results.json, results.jsonl, summary.json, table.md, success.png "
-        "and game_planning_vs_expert.png here (default: write nothing, print the table)",
+        help="write results.json, results.jsonl, summary.json, table.md, success.png, "
+        "game_planning_vs_expert.png and (with team and another strategy) paired.md here "
+        "(default: write nothing, print the table)",
     )
     p.add_argument(
         "--json",
@@ -285,6 +287,10 @@ def _write_reports(out: Path, cfg: Any, records, summary, tables) -> None:
     (out / "summary.json").write_text(json.dumps(summary, indent=1) + "\n")
     (out / "table.md").write_text(table_markdown(summary, cfg))
     plot_success(summary, cfg, out / "success.png")
+    if "team" in cfg.strategies and len(cfg.strategies) > 1:
+        from kickplan.game.paired import paired_markdown
+
+        (out / "paired.md").write_text(paired_markdown(records, cfg, "team"))
     if "planning" in cfg.strategies and "expert" in cfg.strategies:
         kind = "attack" if "attack" in cfg.layouts else cfg.layouts[0]
         L = 4.0 if 4.0 in cfg.kick_lengths else float(cfg.kick_lengths[-1])

@@ -1,4 +1,4 @@
-"""``kickplan plan``: plan one scenario, or a JSON-lines batch (SPEC section 4).
+"""``kickplan plan``: plan one scenario, or a JSON-lines batch (formats: docs/formats.md).
 
 The formats it reads and writes are described for users in docs/formats.md.
 """
@@ -14,6 +14,7 @@ from pathlib import Path
 from typing import Any, TextIO
 
 from kickplan.cli.common import add_ball_model_option, resolve_ball_model
+from kickplan.cli.plan_team import PLANNERS, TeamPlannerCache, format_team_plan, team_heuristic
 from kickplan.cli.values import image_file
 from kickplan.data import EXAMPLE_SCENARIO, data_path
 from kickplan.errors import InvalidInput, KickplanError
@@ -28,6 +29,7 @@ EXAMPLES = """examples:
   kickplan plan --example --plot plan.png      # the bundled example scenario, with its picture
   kickplan plan scenario.json --json            # one JSON object
   kickplan plan --batch scenarios.jsonl --json  # one result per input line
+  kickplan plan --example --planner team        # the team planner (receivers, opponents, waiting)
   kickplan plan --example --print-scenario > scenario.json  # a copy to edit
 
 The scenario keys, the plan's JSON and the batch lines are described in
@@ -51,6 +53,21 @@ def add_parser(subparsers: Any) -> argparse.ArgumentParser:
         "scenario", nargs="?", help="scenario JSON file (keys: docs/formats.md, section 1)"
     )
     p.add_argument(
+        "--planner",
+        choices=PLANNERS,
+        default="paper",
+        help="paper: the paper's A* (Alg. 1 costs, Alg. 2 heuristic); team: the team planner, "
+        "which times every kick by when its receiver gets there and counts opponents on "
+        "every kick",
+    )
+    p.add_argument(
+        "--heuristic",
+        choices=HEURISTICS,
+        default=None,
+        help="A* heuristic (default: paper; with --planner team: admissible, and paper is "
+        "not available)",
+    )
+    p.add_argument(
         "--example",
         action="store_true",
         help=f"plan the bundled example scenario (kickplan/data/{EXAMPLE_SCENARIO})",
@@ -61,7 +78,6 @@ def add_parser(subparsers: Any) -> argparse.ArgumentParser:
         help="print the scenario as JSON, every key with its value (defaults filled in), "
         "and plan nothing; alone or with --example, a copy of the bundled one to edit",
     )
-    p.add_argument("--heuristic", choices=HEURISTICS, default="paper", help="A* heuristic")
     p.add_argument("--json", action="store_true", help="print one JSON object per plan")
     p.add_argument(
         "--batch",
@@ -122,10 +138,11 @@ def scenario_json(scenario: Scenario) -> str:
 class _PlannerCache:
     """One Planner per (kick lengths, params, heuristic): a batch reuses them."""
 
-    def __init__(self, heuristic: str, ball_model: str | None) -> None:
+    def __init__(self, heuristic: str, ball_model: str | None, planner: str = "paper") -> None:
         self.heuristic = heuristic
         self.ball_model = ball_model
         self._cache: dict[Any, Planner] = {}
+        self.team = TeamPlannerCache(team_heuristic(heuristic)) if planner == "team" else None
 
     def scenario(self, scenario: Scenario) -> Scenario:
         params = resolve_ball_model(self.ball_model, scenario.params)
@@ -135,12 +152,14 @@ class _PlannerCache:
             else scenario
         )
 
-    def plan(self, scenario: Scenario) -> Plan:
+    def plan(self, scenario: Scenario) -> Any:
+        if self.team is not None:
+            return self.team.plan(scenario)
         key = (scenario.kick_lengths, scenario.params, scenario.field)
         planner = self._cache.get(key)
         if planner is None:
             planner = Planner(
-                scenario.kick_lengths, scenario.params, scenario.field, self.heuristic
+                scenario.kick_lengths, scenario.params, scenario.field, self.heuristic or "paper"
             )
             self._cache[key] = planner
         return planner.plan_scenario(scenario)
@@ -191,7 +210,7 @@ def _run_batch(args: argparse.Namespace, cache: _PlannerCache) -> int:
 
 
 def run(args: argparse.Namespace) -> int:
-    cache = _PlannerCache(args.heuristic, args.ball_model)
+    cache = _PlannerCache(args.heuristic, args.ball_model, args.planner)
     if args.batch:
         if args.scenario or args.example or args.plot or args.print_scenario:
             raise InvalidInput(
@@ -227,7 +246,8 @@ def run(args: argparse.Namespace) -> int:
     if args.json:
         print(json.dumps(plan.to_dict()))
     else:
-        print(format_plan(plan, scenario))
+        team = cache.team is not None
+        print(format_team_plan(plan, scenario) if team else format_plan(plan, scenario))
         if args.plot:
             print(f"picture: {args.plot}")
     return 0
