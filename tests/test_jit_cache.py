@@ -103,3 +103,13 @@ def test_first_plan_after_a_fresh_install_does_not_count_the_compile(tmp_path) -
     assert any((tmp_path / "cache").rglob("*.nbi")), "kernels were not cached where asked"
     after = {p for p in PACKAGE_DIR.rglob("*") if p.suffix in (".nbi", ".nbc")}
     assert after == before, "numba wrote cache files inside the package"
+
+
+def test_every_kernel_of_the_package_goes_through_kickplan_jit() -> None:
+    """A bare ``@njit(cache=True)`` would put its cache back inside the package."""
+    offenders = [
+        str(path.relative_to(PACKAGE_DIR))
+        for path in PACKAGE_DIR.rglob("*.py")
+        if path.name != "jit.py" and "cache=True" in path.read_text()
+    ]
+    assert offenders == []
