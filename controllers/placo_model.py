@@ -3,13 +3,23 @@
 from __future__ import annotations
 
 import numpy as np
+import pinocchio
 import placo
 from kickplan_models import kidsize
 from kickplan_models.kidsize import constants as robot
 
 from controllers.native_stderr import native_stderr_silenced
 
-__all__ = ["load_robot", "joint_vector", "set_joints", "gravity_feedforward", "KP", "DAMPING"]
+__all__ = [
+    "load_robot",
+    "joint_vector",
+    "set_joints",
+    "gravity_feedforward",
+    "reseed_q_noise",
+    "Q_NOISE_SEED",
+    "KP",
+    "DAMPING",
+]
 
 #: Position gain of each actuator [N·m/rad], in actuator order.
 KP = np.array([robot.JOINT_SERVO[n].kp for n in robot.JOINT_NAMES])
@@ -21,6 +31,27 @@ def load_robot() -> placo.HumanoidRobot:
     """A fresh placo model of the robot, built from the shipped URDF."""
     with native_stderr_silenced():  # placo's head-camera warning (see native_stderr)
         return placo.HumanoidRobot(str(kidsize.urdf_path()))
+
+
+#: Seed given to the random generator behind placo's configuration noise before each
+#: use. 1 is the C library's own initial seed, so the first draw of a fresh process
+#: is what it always was.
+Q_NOISE_SEED = 1
+
+
+def reseed_q_noise(seed: int = Q_NOISE_SEED) -> None:
+    """Re-seed the generator that placo's ``RobotWrapper.add_q_noise`` draws from.
+
+    ``WalkTasks.reach_initial_pose`` nudges the model towards
+    ``pinocchio::randomConfiguration`` "to avoid singularities", and that draws
+    from the C library's ``rand()``, one generator for the whole process. Without
+    a re-seed, a controller's targets depend on how many draws every controller
+    made before it in the process (two fresh walks fed the same observations
+    differed from their second tick, about 1e-14 rad, and whole games drifted
+    apart). ``pinocchio.seed`` is ``srand``; it changes the process's ``rand()``
+    for every other caller too, which nothing in this project uses.
+    """
+    pinocchio.seed(seed)
 
 
 def joint_vector(model: placo.RobotWrapper) -> np.ndarray:

@@ -20,7 +20,15 @@ from kickplan_models.kidsize import constants as robot
 
 from .errors import WalkPlanningError
 from .observation import Observation, Pose2D
-from .placo_model import DAMPING, KP, gravity_feedforward, joint_vector, load_robot, set_joints
+from .placo_model import (
+    DAMPING,
+    KP,
+    gravity_feedforward,
+    joint_vector,
+    load_robot,
+    reseed_q_noise,
+    set_joints,
+)
 
 __all__ = ["WalkConfig", "WalkController", "feet_center", "measured_model"]
 
@@ -205,6 +213,9 @@ class WalkController:
         self.robot.set_T_world_fbase(self._measured.get_T_world_fbase())
         set_joints(self.robot, observation.joint_positions)
         self.robot.update_kinematics()
+        # reach_initial_pose draws placo's configuration noise from a process-wide
+        # generator: re-seed it, so a reset gives the same pose whatever ran before.
+        reseed_q_noise()
         self.tasks.reach_initial_pose(T_left, cfg.feet_spacing, cfg.com_height, cfg.trunk_pitch)
         self._field_from_world = Pose2D(0.0, 0.0, 0.0)
         self._trajectory = None
