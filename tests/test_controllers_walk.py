@@ -87,3 +87,60 @@ def test_long_walks_are_planned_a_few_steps_ahead(horizon, longer_than) -> None:
 def test_walk_config_rejects_a_tiny_horizon() -> None:
     with pytest.raises(ValueError, match="horizon_supports must be >= 3"):
         WalkConfig(horizon_supports=2)
+
+
+def _recorded_walk(ticks: int) -> list[Observation]:
+    """The observations of one robot walking 1 m ahead (the ramp, then two steps)."""
+    model = mujoco.MjModel.from_xml_path(str(kidsize.scene_path()))
+    data = mujoco.MjData(model)
+    mujoco.mj_resetDataKeyframe(model, data, model.key("stand").id)
+    walk = WalkController()
+    substeps = round(walk.config.control_dt / model.opt.timestep)
+    observations = [Observation.from_free_joint_state(data.time, data.qpos, data.qvel)]
+    walk.reset(observations[0])
+    walk.set_target(Pose2D(1.0, 0.0, 0.0))
+    for _ in range(ticks):
+        data.ctrl[:] = walk.step(observations[-1])
+        mujoco.mj_step(model, data, nstep=substeps)
+        observations.append(Observation.from_free_joint_state(data.time, data.qpos, data.qvel))
+    return observations
+
+
+def test_fresh_walks_fed_the_same_observations_give_the_same_targets_bit_for_bit() -> None:
+    # Before the walk re-seeded placo's configuration noise (controllers.placo_model),
+    # the second of two such walks in one process differed from its second tick on.
+    observations = _recorded_walk(ticks=90)
+    runs = []
+    for _ in range(3):
+        walk = WalkController()
+        walk.reset(observations[0])
+        walk.set_target(Pose2D(1.0, 0.0, 0.0))
+        runs.append(np.array([walk.step(obs) for obs in observations]))
+        assert walk.plans >= 1  # the replay walked, it did not only ramp
+    assert np.array_equal(runs[0], runs[1]) and np.array_equal(runs[0], runs[2])
+
+
+def test_the_walk_stacks_its_ik_tasks_in_creation_order(capfd) -> None:
+    # placo keeps a solver's tasks in a std::set<Task*>, so the QP stacks them in heap
+    # address order, and another order changes the solution in its last bits. This
+    # checks that the allocator still hands them out in creation order, walk after walk.
+    names = [
+        "left_foot_position",
+        "left_foot_orientation",
+        "right_foot_position",
+        "right_foot_orientation",
+        "trunk",
+        "com",
+        "arms",
+    ]
+    kept = []
+    for i in range(6):
+        walk = WalkController()
+        capfd.readouterr()
+        walk.solver.dump_status()
+        out = capfd.readouterr().out
+        tasks = [line for line in out.splitlines() if line.startswith("  * ")]
+        order = [line[4:].split(" [")[0] for line in tasks]
+        assert order == names
+        if i % 2:
+            kept.append(walk)  # some live on, some are freed: the heap of a long process

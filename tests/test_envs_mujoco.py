@@ -88,10 +88,34 @@ def test_check_env_passes_under_physics():
         warnings.simplefilter("always")
         check_env(env)
     checker = [str(w.message) for w in caught if "WARN:" in str(w.message)]
-    # Expected: the action is in radians (not [-1, 1]), and two runs of one seed differ
-    # by ~1e-9 m after a kick (floating point in placo/MuJoCo; outcomes and times agree).
-    expected = ("normalized space", "Step observations are not equal although similar")
-    assert [w for w in checker if not any(e in w for e in expected)] == []
+    # Expected: the action is in radians (not [-1, 1]). Two runs of one seed are
+    # identical (see test_reset_with_a_seed_replays_the_episode_bit_for_bit).
+    assert [w for w in checker if "normalized space" not in w] == []
+
+
+@pytest.mark.physics
+def test_reset_with_a_seed_replays_the_episode_bit_for_bit():
+    # The case (seed 3, sampled actions), cut to one step by a short time cap;
+    # before the walk re-seeded placo's noise, the second episode ended elsewhere.
+    env = gym.make(ENV_MUJOCO, validate={"time_cap": 4.0})
+
+    def episode():
+        obs, info = env.reset(seed=3)
+        env.action_space.seed(3)
+        steps = [(obs, info)]
+        for _ in range(5):
+            obs, reward, terminated, truncated, info = env.step(env.action_space.sample())
+            steps.append((obs, reward, terminated, truncated, info))
+            if terminated or truncated:
+                break
+        return steps
+
+    first, second = episode(), episode()
+    assert first[-1][-1]["time_s"] >= 4.0  # the robots walked for the whole time cap
+    assert len(first) == len(second)
+    for a, b in zip(first, second):
+        assert np.array_equal(a[0], b[0]) and a[1:] == b[1:]
+    env.close()
 
 
 @pytest.mark.slow
