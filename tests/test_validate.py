@@ -236,8 +236,9 @@ def test_execute_game_records_a_game_that_cannot_start():
 
 @pytest.mark.physics
 def test_ray_backend_matches_local_under_physics(tmp_path):
-    # A game played inside a Ray worker came out ~1e-12 m off; the task now
-    # spawns the game's process, as the local pool does, and the records match.
+    # A game played inside a Ray worker once came out ~1e-12 m off (placo's walk drew
+    # noise from the process's rand(), see sim_mujoco/README.md); now the Ray worker
+    # plays it itself and the records match.
     scenario = tmp_path / "short.json"
     scenario.write_text(
         '{"ball": [0.0, 0.0], "teammates": [[-0.3, 0.0], [1.5, 1.0]],'

@@ -7,16 +7,14 @@ process** as soon as it finishes (the driver writes the files, so Ray workers
 need no shared disk). Because a game's result depends only on its spec and the
 config, all backends give the same records for the same seed.
 
-Physics games run each in a fresh process (a spawned pool worker that exits
-after one game; ``--workers 1`` too; under Ray, the task spawns that process
-too, because a game played inside a Ray worker process itself came out about
-1e-12 m off the same game in a spawned process, while a process spawned from
-the Ray worker reproduces it exactly). The controllers' floating point is
-not independent of what the process ran before: the same game played after
-another one differed by about 1e-12 m, and a long game is chaotic enough
-(contacts, falls) that such a difference changed its outcome. A fresh process
-per game costs about 1.2 s of imports and gives the same game the same result
-on every backend.
+Workers are reused: a pool worker or a Ray worker plays game after game. That
+is safe because a game no longer depends on what its process ran before
+(``sim_mujoco/README.md``, "Replay"): placo's walk drew its start-up noise from
+the process's one ``rand()`` generator, so a game played after another one came
+out about 1e-12 m off (once chaotic contacts grew that, another outcome), and
+until that was found every physics game got a process of its own, about 1.2 s
+of imports and numba's cache load each. ``tests/test_validate_replay.py``
+holds the game to it.
 
 A worker that dies (killed, out of memory, a crash in C) is detected: in the
 process pool, the games in flight when the pool broke are replayed one at a
@@ -36,7 +34,7 @@ from sim_mujoco.validate.config import ValidateConfig
 from sim_mujoco.validate.execute import GameOutput, error_output, execute_game
 from sim_mujoco.validate.games import GameSpec
 
-__all__ = ["BACKENDS", "run_games", "fresh_process_per_game", "execute_in_fresh_process"]
+__all__ = ["BACKENDS", "run_games", "execute_in_fresh_process"]
 
 BACKENDS = ("local", "ray")
 
@@ -56,7 +54,7 @@ def run_games(
     if workers < 1:
         raise InvalidInput("--workers", f"must be >= 1, got {workers}")
     if backend == "local":
-        if workers == 1 and not fresh_process_per_game(config):
+        if workers == 1:
             for spec in specs:
                 on_done(execute_game(spec, config))
         else:
@@ -69,27 +67,20 @@ def run_games(
         )
 
 
-def fresh_process_per_game(config: ValidateConfig) -> bool:
-    """Whether each game gets a process of its own (the physics runner: see the module doc)."""
-    return config.runner == "physics"
-
-
-def _pool(workers: int, fresh: bool = False) -> cf.ProcessPoolExecutor:
+def _pool(workers: int) -> cf.ProcessPoolExecutor:
     # spawn: a worker never inherits an OpenGL context or numba threads from the driver.
     return cf.ProcessPoolExecutor(
-        max_workers=workers,
-        mp_context=multiprocessing.get_context("spawn"),
-        max_tasks_per_child=1 if fresh else None,
+        max_workers=workers, mp_context=multiprocessing.get_context("spawn")
     )
 
 
 def execute_in_fresh_process(spec: GameSpec, config: ValidateConfig) -> GameOutput:
     """Play one game in a new spawned process, recording a death of that process.
 
-    What a Ray task runs for physics games, and how the pool replays the games
-    that were in flight when it broke.
+    How the pool replays the games that were in flight when it broke, one at a
+    time, so that only the game that kills its worker is recorded as such.
     """
-    pool = _pool(1, fresh=True)
+    pool = _pool(1)
     try:
         return pool.submit(execute_game, spec, config).result()
     except cf.process.BrokenProcessPool as exc:
@@ -104,8 +95,7 @@ def _run_pool(
     specs: Sequence[GameSpec], config: ValidateConfig, on_done: OnDone, workers: int
 ) -> None:
     suspects: list[GameSpec] = []
-    fresh = fresh_process_per_game(config)
-    pool = _pool(workers, fresh)
+    pool = _pool(workers)
     try:
         futures = {pool.submit(execute_game, s, config): s for s in specs}
         for fut in cf.as_completed(futures):
@@ -146,11 +136,7 @@ def _run_ray(
             ray.init(num_cpus=workers, log_to_driver=False, include_dashboard=False)
         started = True
     try:
-        # Physics: the task plays its game in a process it spawns (see the module doc),
-        # and max_calls=1 retires the Ray worker after it.
-        fresh = fresh_process_per_game(config)
-        run = execute_in_fresh_process if fresh else execute_game
-        task = ray.remote(num_cpus=1, max_retries=0, max_calls=1 if fresh else 0)(run)
+        task = ray.remote(num_cpus=1, max_retries=0)(execute_game)
         config_ref = ray.put(config)
         pending = {task.remote(s, config_ref): s for s in specs}
         while pending:
