@@ -235,7 +235,7 @@ class KickController:
     def _balance(self, observation: Observation) -> np.ndarray:
         """Support-ankle offsets that turn the trunk back to its planned roll and pitch."""
         out = np.zeros(len(robot.JOINT_NAMES))
-        if self._phase == "done":
+        if self._phase == "done" or not self.config.ankle_feedback:
             return out
         side = "left" if self.side == "right" else "right"
         roll, pitch = observation.trunk_roll_pitch

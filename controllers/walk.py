@@ -281,7 +281,8 @@ class WalkController:
         support = self._support_frame(traj, t)
         if cfg.gravity_compensation:
             q = q + gravity_feedforward(self.robot, support)
-        if not ramping:
+        # With both ankle gains 0 (the default) the offsets are zeros: skip computing them.
+        if not ramping and (cfg.ankle_feedback or cfg.swing_ankle_feedback):
             q = q + self._balance(observation, traj, t)
         if ramping and self._ramp_from is not None:
             s = t / cfg.ramp_duration
