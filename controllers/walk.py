@@ -69,6 +69,10 @@ class WalkConfig:
             so the walk goes on to the goal. placo's CoM planning costs about
             3 ms per support, so a whole 1 m walk replanned each step cost tens
             of ms per replan; None plans the whole walk.
+        truncated_replan_steps: a plan cut at the horizon is extended (replanned)
+            once it has run this many steps, also when the goal has not moved; 1
+            replans it every step. Each replan costs about 3 ms per support,
+            and a plan of ``horizon_supports`` supports never runs out before.
         replan_threshold: move of the goal in placo's world [m] (and /0.1 m in
             rad) above which a walk in progress is replanned.
         gravity_compensation: aim the servos ahead by the static sag torque/kp.
@@ -98,6 +102,7 @@ class WalkConfig:
     position_tolerance: float = 0.02
     heading_tolerance: float = 0.04
     horizon_supports: int | None = 12
+    truncated_replan_steps: int = 1
     replan_threshold: float = 0.015
     gravity_compensation: bool = True
     velocity_compensation: bool = True
@@ -118,6 +123,10 @@ class WalkConfig:
             raise ValueError("single_support_duration must span more than 4 control ticks")
         if self.horizon_supports is not None and self.horizon_supports < 3:
             raise ValueError(f"horizon_supports must be >= 3 or None, got {self.horizon_supports}")
+        if self.truncated_replan_steps < 1:
+            raise ValueError(
+                f"truncated_replan_steps must be >= 1, got {self.truncated_replan_steps}"
+            )
 
     def humanoid_parameters(self) -> placo.HumanoidParameters:
         p = placo.HumanoidParameters()
@@ -379,7 +388,11 @@ class WalkController:
         old_goal = self._goal_in_world
         goal = self._field_from_world.inverse().compose(self._target)  # type: ignore[arg-type]
         moved = old_goal.distance(goal) + 0.1 * old_goal.heading_error(goal)
-        if moved < self.config.replan_threshold and not self._truncated:
+        # (step() calls this at most once per step, 0.9 of a step after the last replan.)
+        extend = self._truncated and t - self._last_replan > self.config.single_support_duration * (
+            self.config.truncated_replan_steps - 0.1
+        )
+        if moved < self.config.replan_threshold and not extend:
             return traj
         self._configure_goal()
         supports = self._within_horizon(

@@ -84,6 +84,11 @@ def test_long_walks_are_planned_a_few_steps_ahead(horizon, longer_than) -> None:
     assert (planned_s > 6.0) is longer_than
 
 
+def test_walk_config_rejects_a_truncated_plan_never_extended() -> None:
+    with pytest.raises(ValueError, match="truncated_replan_steps must be >= 1, got 0"):
+        WalkConfig(truncated_replan_steps=0)
+
+
 def test_walk_config_rejects_a_tiny_horizon() -> None:
     with pytest.raises(ValueError, match="horizon_supports must be >= 3"):
         WalkConfig(horizon_supports=2)

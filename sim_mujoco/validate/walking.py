@@ -14,9 +14,15 @@ from __future__ import annotations
 
 import math
 
-from controllers import Pose2D, WalkController
+from controllers import Pose2D, WalkConfig, WalkController
 
-__all__ = ["HorizonWalk"]
+__all__ = ["HorizonWalk", "GAME_WALK"]
+
+#: The walk of the physics games: a plan cut at the horizon is extended every 4th
+#: step instead of every step (a move of the goal, such as the carrot's, still
+#: replans at once). Measured on the first 4 default-run games: CPU per simulated
+#: second -14 %, the controllers' share of the wall 48 -> 41 % (sim_mujoco/README.md).
+GAME_WALK = WalkConfig(truncated_replan_steps=4)
 
 
 class HorizonWalk(WalkController):
@@ -26,10 +32,16 @@ class HorizonWalk(WalkController):
         horizon: distance [m] of the intermediate target from the robot.
         advance: move the intermediate target on when it is this much [m] closer
             than ``horizon`` (fewer replans).
+        config: the walk's settings (default :data:`GAME_WALK`).
     """
 
-    def __init__(self, horizon: float = 0.8, advance: float = 0.3, **kwargs) -> None:
-        super().__init__(**kwargs)
+    def __init__(
+        self,
+        horizon: float = 0.8,
+        advance: float = 0.3,
+        config: WalkConfig | None = None,
+    ) -> None:
+        super().__init__(config or GAME_WALK)
         self.horizon = horizon
         self.advance = advance
         self._final: Pose2D | None = None
