@@ -18,11 +18,12 @@ from controllers import Pose2D, WalkConfig, WalkController
 
 __all__ = ["HorizonWalk", "GAME_WALK"]
 
-#: The walk of the physics games: a plan cut at the horizon is extended every 4th
-#: step instead of every step (a move of the goal, such as the carrot's, still
-#: replans at once). Measured on the first 4 default-run games: CPU per simulated
-#: second -14 %, the controllers' share of the wall 48 -> 41 % (sim_mujoco/README.md).
-GAME_WALK = WalkConfig(truncated_replan_steps=4)
+#: The walk of the physics games: plans of at most 6 supports (not 12), and a plan
+#: cut at the horizon is extended every 4th step instead of every step (a move of
+#: the goal, such as the carrot's, still replans at once). placo's CoM planning
+#: costs about 3 ms per support per replan; see sim_mujoco/README.md for what the
+#: two save (benchmarks/bench_game_loop.py).
+GAME_WALK = WalkConfig(horizon_supports=6, truncated_replan_steps=4)
 
 
 class HorizonWalk(WalkController):
