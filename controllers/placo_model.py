@@ -54,6 +54,9 @@ def reseed_q_noise(seed: int = Q_NOISE_SEED) -> None:
     pinocchio.seed(seed)
 
 
+_OFFSETS: tuple[np.ndarray, np.ndarray] | None = None
+
+
 def _offsets(model: placo.RobotWrapper) -> tuple[np.ndarray, np.ndarray]:
     """Indices of the actuated joints, in actuator order, in ``state.q`` and in the
     velocity/torque vectors (the same for every model of the robot; cached on first use)."""
@@ -63,9 +66,6 @@ def _offsets(model: placo.RobotWrapper) -> tuple[np.ndarray, np.ndarray]:
         v = np.array([model.get_joint_v_offset(n) for n in robot.JOINT_NAMES])
         _OFFSETS = (q, v)
     return _OFFSETS
-
-
-_OFFSETS: tuple[np.ndarray, np.ndarray] | None = None
 
 
 def joint_vector(model: placo.RobotWrapper) -> np.ndarray:
