@@ -23,9 +23,9 @@ Differences from the 2D env, all from physics:
 * ``info["intersected"]`` is None (the physics game has no zone draws);
 * ``render_mode="rgb_array"`` renders the scene's broadcast camera.
 
-Reproducibility: ``reset(seed=s)`` stages the same layout; two runs of the same
-actions give the same events and times, and positions that agree to about
-1e-9 m (floating-point differences in the controllers' solvers).
+Reproducibility: ``reset(seed=s)`` stages the same layout, and the same actions
+then give the same episode bit for bit, also twice in one process (see
+``sim_mujoco/README.md``, "Replay in one process").
 
 A reset compiles a new MuJoCo world (about a second); a step runs several
 seconds of simulated time with the placo controllers (seconds of wall time).
