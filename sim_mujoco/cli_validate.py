@@ -63,8 +63,9 @@ def add_parser(subparsers: Any) -> argparse.ArgumentParser:
         description=(
             "Play each attack in MuJoCo: our closest robot plans, walks to the ball and kicks the "
             "plan's first kick through the kick table; the ball rolls in physics; the next robot "
-            "re-plans from the measured positions, until a goal, an interception, a fall, the ball "
-            "out or the time cap. Records every kick's ball trajectory, the plan-vs-physics time "
+            "re-plans from the positions read from the simulator (perfect perception: ground "
+            "truth, no sensor model), until a goal, an interception, a fall, the ball out or the "
+            "time cap. Records every kick's ball trajectory, the plan-vs-physics time "
             "errors of the ball models, and the same layouts in the 2D simulator of `kickplan "
             "evaluate`, in DIR/results.json and DIR/report.md."
         ),
