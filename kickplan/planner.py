@@ -32,6 +32,7 @@ from kickplan.plan import Kick, Plan
 from kickplan.rings import Ring, kick_rings
 from kickplan.scenario import Scenario, validate_kick_lengths, validate_positions
 from kickplan.search import HEURISTIC_CODES, astar, segment_point_distance
+from kickplan.segment import kick_segment
 
 __all__ = ["Planner", "plan_scenario", "plan_attack", "HEURISTICS"]
 
@@ -191,23 +192,15 @@ class Planner:
                 c = s >> 1
                 ci, cj = divmod(c, ny)
             o = int(offs[k])
-            ti, tj = ci + int(ring.di[o]), cj + int(ring.dj[o])
-            x0, y0 = grid.centre(ci, cj)
-            x1, y1 = grid.centre(ti, tj)
-            ell = float(ring.length[o])
-            is_goal = not grid.in_grid(ti, tj)
-            if is_goal:
-                t = (goal_x - x0) / (x1 - x0)
-                travelled = t * ell
-                end_x, end_y = x0 + t * (x1 - x0), y0 + t * (y1 - y0)
-            else:
-                travelled = ell
-                end_x, end_y = x1, y1
+            seg = kick_segment(
+                grid, (ci, cj), (int(ring.di[o]), int(ring.dj[o])), float(ring.length[o]), goal_x
+            )
+            (x0, y0), (end_x, end_y) = seg.from_xy, seg.end_xy
             intersects = any(
                 segment_point_distance(x0, y0, end_x, end_y, ox, oy) <= p.opponent_radius
                 for ox, oy in opps
             )
-            cost = model.travel_time(ell, travelled)
+            cost = model.travel_time(seg.length, seg.travelled)
             first = k == 0
             if first:
                 if intersects:
@@ -215,15 +208,15 @@ class Planner:
                 cost += approach0
             kicks.append(
                 Kick(
-                    from_xy=(x0, y0),
-                    to_xy=(x1, y1),
-                    length=ell,
+                    from_xy=seg.from_xy,
+                    to_xy=seg.to_xy,
+                    length=seg.length,
                     kick_length=float(ring.kick_length[o]),
                     time=cost,
                     first=first,
                     intersects=bool(intersects),
-                    goal=is_goal,
-                    travelled=travelled,
+                    goal=seg.goal,
+                    travelled=seg.travelled,
                 )
             )
         return tuple(kicks)

@@ -44,6 +44,7 @@ from kickplan.grid import Grid
 from kickplan.params import PlannerParams
 from kickplan.rings import ring_offsets
 from kickplan.scenario import Scenario, validate_positions
+from kickplan.segment import kick_segment
 from kickplan.team.kick_types import DEFAULT_KICK_TYPES, KickType, validate_kick_types
 from kickplan.team.plan import TeamKick, TeamPlan
 from kickplan.team.rules import count_zones
@@ -312,18 +313,11 @@ class TeamPlanner:
             s = int(states[k])
             ci, cj = (si, sj) if s == n_cells else divmod(s, ny)
             o = int(offs[k])
-            ti, tj = ci + int(ring.di[o]), cj + int(ring.dj[o])
-            x0, y0 = grid.centre(ci, cj)
-            x1, y1 = grid.centre(ti, tj)
-            ell = float(ring.length[o])
-            is_goal = not grid.in_grid(ti, tj)
-            if is_goal:
-                t = (goal_x - x0) / (x1 - x0)
-                travelled = t * ell
-                end_x, end_y = x0 + t * (x1 - x0), y0 + t * (y1 - y0)
-            else:
-                travelled = ell
-                end_x, end_y = x1, y1
+            seg = kick_segment(
+                grid, (ci, cj), (int(ring.di[o]), int(ring.dj[o])), float(ring.length[o]), goal_x
+            )
+            (ti, tj), (x0, y0), (end_x, end_y) = seg.target_cell, seg.from_xy, seg.end_xy
+            ell, is_goal, travelled = seg.length, seg.goal, seg.travelled
             sx, sy = x0, y0
             if k == 0:
                 # The first kick leaves from the ball itself (the game kicks from there).
@@ -354,8 +348,8 @@ class TeamPlanner:
                 next_kick = max(arrival, float(ready[c]))
             kicks.append(
                 TeamKick(
-                    from_xy=(x0, y0),
-                    to_xy=(x1, y1),
+                    from_xy=seg.from_xy,
+                    to_xy=seg.to_xy,
                     length=ell,
                     kick_type=self.kick_types[int(ring.type_index[o])].name,
                     kicker=who,
