@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import os
 import subprocess
+import sys
 import sysconfig
 import venv
 from pathlib import Path
@@ -27,6 +28,28 @@ def _run(cmd: list[str], cwd: Path, env: dict[str, str]) -> subprocess.Completed
     assert out.returncode == 0, f"{cmd} exited {out.returncode}:\n{out.stdout}\n{out.stderr}"
     assert "Traceback" not in out.stderr, out.stderr
     return out
+
+
+@pytest.fixture(scope="module")
+def wheel(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    """kickplan's wheel, built once for the module's tests."""
+    wheel_dir = tmp_path_factory.mktemp("dist")
+    pip = [sys.executable, "-m", "pip", "--quiet"]
+    _run(
+        [*pip, "wheel", "--no-deps", "--no-build-isolation", "-w", str(wheel_dir), str(REPO)],
+        wheel_dir,
+        dict(os.environ, PIP_DISABLE_PIP_VERSION_CHECK="1"),
+    )
+    (built,) = wheel_dir.glob("kickplan-*.whl")
+    return built
+
+
+def _user_env(python: Path, cache: Path) -> dict[str, str]:
+    """The environment of a user with a fresh cache folder and the venv's scripts on PATH."""
+    env = dict(os.environ, XDG_CACHE_HOME=str(cache), PIP_DISABLE_PIP_VERSION_CHECK="1")
+    env.pop("NUMBA_CACHE_DIR", None)
+    env["PATH"] = f"{python.parent}{os.pathsep}{env['PATH']}"
+    return env
 
 
 @pytest.fixture
@@ -48,25 +71,16 @@ def bare_venv(tmp_path: Path) -> tuple[Path, Path]:
     return python, site
 
 
-def test_wheel_then_uninstall_then_editable_leaves_nothing_behind(bare_venv, tmp_path) -> None:
+def test_wheel_then_uninstall_then_editable_leaves_nothing_behind(
+    bare_venv, wheel, tmp_path
+) -> None:
     python, site = bare_venv
     work = tmp_path / "elsewhere"
     work.mkdir()
-    env = dict(os.environ)
-    env.pop("NUMBA_CACHE_DIR", None)
-    env["XDG_CACHE_HOME"] = str(tmp_path / "user-cache")  # the user's cache, fresh
-    env["PIP_DISABLE_PIP_VERSION_CHECK"] = "1"
+    env = _user_env(python, tmp_path / "user-cache")  # the user's cache, fresh
     bindir = python.parent
-    env["PATH"] = f"{bindir}{os.pathsep}{env['PATH']}"
     pip = [str(python), "-m", "pip", "--quiet"]
 
-    wheel_dir = tmp_path / "dist"
-    _run(
-        [*pip, "wheel", "--no-deps", "--no-build-isolation", "-w", str(wheel_dir), str(REPO)],
-        work,
-        env,
-    )
-    (wheel,) = wheel_dir.glob("kickplan-*.whl")
     _run([*pip, "install", "--no-deps", str(wheel)], work, env)
     assert (site / "kickplan" / "__init__.py").is_file()
 
@@ -103,19 +117,11 @@ def test_wheel_then_uninstall_then_editable_leaves_nothing_behind(bare_venv, tmp
     assert Path(probe.stdout.strip()).parent == REPO / "kickplan"
 
 
-def test_wheel_over_wheel_upgrade_leaves_no_stale_package(bare_venv, tmp_path) -> None:
+def test_wheel_over_wheel_upgrade_leaves_no_stale_package(bare_venv, wheel, tmp_path) -> None:
     """Installing the wheel twice (an upgrade) after it cached kernels still works."""
     python, site = bare_venv
-    env = dict(os.environ, XDG_CACHE_HOME=str(tmp_path / "cache"))
-    env.pop("NUMBA_CACHE_DIR", None)
+    env = _user_env(python, tmp_path / "cache")
     pip = [str(python), "-m", "pip", "--quiet"]
-    wheel_dir = tmp_path / "dist"
-    _run(
-        [*pip, "wheel", "--no-deps", "--no-build-isolation", "-w", str(wheel_dir), str(REPO)],
-        tmp_path,
-        env,
-    )
-    (wheel,) = wheel_dir.glob("kickplan-*.whl")
     _run([*pip, "install", "--no-deps", str(wheel)], tmp_path, env)
     _run([str(python.parent / "kickplan"), "plan", "--example"], tmp_path, env)
     _run([*pip, "install", "--no-deps", "--force-reinstall", str(wheel)], tmp_path, env)
