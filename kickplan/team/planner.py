@@ -23,6 +23,20 @@ The model (each choice is the 2D game's rule where the game has one):
   ``pass_through_probability`` draw each). The first kick sees the opponents
   where they stand; later kicks see the field opponents where they stand and
   the keeper on its line at the kicking cell's y (it tracks the ball).
+* With a walk model that has set-up terms (``params.walk_model``, e.g.
+  ``--walk-model calibrated``), our kicker needs more than its walk: a kick
+  leaves when the ball rests there *and* the kicker has walked there (straight,
+  at ``robot_speed``, as in the race) and then set up for this kick: the
+  model's overhead, its turn between the kicker's way to the ball and the
+  kick's heading, the detour past 90° and the walk term unless it stood at the
+  kick pose (:func:`kickplan.team.rules.setup_time`; the model's own speed is
+  not used: both teams walk at ``robot_speed``). Opponents only walk and touch.
+  An opponent that reaches a reception strictly before our kicker is done
+  setting up for the next kick touches the ball first and steals it, as it does
+  in physics: that reception is lost, like one the opponent reaches before our
+  receiver. The set-up depends on the next kick's direction, so the search
+  judges it on the edge that leaves the cell. The first kick is not raced, with
+  or without the model (the planner is asked when the ball is ours to kick).
 * The search maximises the plan's success probability (fewest lost receptions,
   then fewest zones), then minimises its time. See :mod:`kickplan.team.search`.
 """
@@ -47,7 +61,14 @@ from kickplan.scenario import Scenario, validate_positions
 from kickplan.segment import kick_segment
 from kickplan.team.kick_types import DEFAULT_KICK_TYPES, KickType, validate_kick_types
 from kickplan.team.plan import TeamKick, TeamPlan
-from kickplan.team.rules import count_zones, stance_time
+from kickplan.team.rules import (
+    count_zones,
+    lateral_setup,
+    opponent_first,
+    pose_to,
+    setup_time,
+    stance_time,
+)
 from kickplan.team.search import LOSS_RISK, TEAM_HEURISTIC_CODES, team_search
 
 __all__ = ["TeamPlanner", "TEAM_HEURISTICS", "TeamRing"]
@@ -68,6 +89,9 @@ class TeamRing:
         lateral: whether the offset's type is a lateral kick (its kicker needs a stance).
         stance_u: (n, 4) unit vectors from the ball to the two stances of a lateral
             kick along the offset (x1, y1, x2, y2; zeros for straight kicks).
+        heading_rad: the kick direction atan2(dj, di) of each offset [rad] (the walk
+            model's set-up turns to it).
+        ball_offset_rad: each offset's type's ball offset [rad] (0 for straight kicks).
     """
 
     di: np.ndarray
@@ -76,6 +100,8 @@ class TeamRing:
     type_index: np.ndarray
     lateral: np.ndarray
     stance_u: np.ndarray
+    heading_rad: np.ndarray
+    ball_offset_rad: np.ndarray
 
     @classmethod
     def build(cls, kick_types: Sequence[KickType], cell: float) -> TeamRing:
@@ -101,7 +127,18 @@ class TeamRing:
                 # The ball lies along θ + β from the stance, so the stance is along θ + β + π.
                 stance_u[n] = (-math.cos(theta + b1), -math.sin(theta + b1),
                                -math.cos(theta + b2), -math.sin(theta + b2))  # fmt: skip
-        return cls(di, dj, length, type_index, lateral.reshape(-1).astype(np.bool_), stance_u)
+        heading = np.arctan2(dj.astype(np.float64), di.astype(np.float64))
+        alpha = np.array([math.radians(kick_types[k].ball_offset_deg) for k in type_index])
+        return cls(
+            di,
+            dj,
+            length,
+            type_index,
+            lateral.reshape(-1).astype(np.bool_),
+            stance_u,
+            heading,
+            alpha.reshape(-1).astype(np.float64),
+        )
 
 
 @dataclass(frozen=True)
@@ -110,8 +147,9 @@ class TeamPlanner:
 
     Attributes:
         kick_types: the kicks it may use (default: strong 4 m and short 2 m).
-        params: speeds, zone radius, post clearance and ball model (as :class:`Planner`'s;
-            ``intersect_factor`` is not used: zones are a risk here, not a time factor).
+        params: speeds, zone radius, post clearance, ball model and walk model (as
+            :class:`Planner`'s; ``intersect_factor`` is not used: zones are a risk here,
+            not a time factor; of the walk model, the set-up terms, not its speed).
         field: field geometry.
         heuristic: ``admissible`` (default) or ``zero`` (Dijkstra); both return the optimum.
         reach: a robot has the ball within this distance of it [m] (the 2D game's 0.2).
@@ -219,48 +257,61 @@ class TeamPlanner:
         inv_vmax = self._inv_vmax
         t0 = time.perf_counter()
         start_ready, kicker = self._start_ready(grid.centre(si, sj), mates)
-        found, risk, cost, expanded, states, offs, ready, receiver, contested = team_search(
-            grid.nx,
-            grid.ny,
-            p.cell,
-            x_min,
-            y_min,
-            si,
-            sj,
-            start_ready,
-            ball_xy[0] - grid.centre(si, sj)[0],
-            ball_xy[1] - grid.centre(si, sj)[1],
-            ring.di,
-            ring.dj,
-            ring.length,
-            ring.lateral,
-            np.ascontiguousarray(ring.stance_u[:, 0]),
-            np.ascontiguousarray(ring.stance_u[:, 1]),
-            np.ascontiguousarray(ring.stance_u[:, 2]),
-            np.ascontiguousarray(ring.stance_u[:, 3]),
-            self.field.half_length,
-            self.goal_half_y,
-            mates[:, 0].copy(),
-            mates[:, 1].copy(),
-            opps[:, 0].copy(),
-            opps[:, 1].copy(),
-            keeper,
-            float(self.reach),
-            p.robot_speed,
-            opps[:, 0].copy(),
-            opps[:, 1].copy(),
-            field_opps[:, 0].copy(),
-            field_opps[:, 1].copy(),
-            keeper_x,
-            ghw,
-            keeper >= 0,
-            p.opponent_radius,
-            TEAM_HEURISTIC_CODES[self.heuristic],
-            inv_vmax,
-            kind,
-            speed,
-            decel,
-            drag,
+        walk = p.walk_model
+        has_setup = not walk.is_straight_line
+        w_overhead, _, w_turn, w_detour, w_walk = walk.kernel_args()
+        found, risk, cost, expanded, states, offs, ready, receiver, contested, opp_time = (
+            team_search(
+                grid.nx,
+                grid.ny,
+                p.cell,
+                x_min,
+                y_min,
+                si,
+                sj,
+                start_ready,
+                ball_xy[0] - grid.centre(si, sj)[0],
+                ball_xy[1] - grid.centre(si, sj)[1],
+                ring.di,
+                ring.dj,
+                ring.length,
+                ring.lateral,
+                np.ascontiguousarray(ring.stance_u[:, 0]),
+                np.ascontiguousarray(ring.stance_u[:, 1]),
+                np.ascontiguousarray(ring.stance_u[:, 2]),
+                np.ascontiguousarray(ring.stance_u[:, 3]),
+                self.field.half_length,
+                self.goal_half_y,
+                mates[:, 0].copy(),
+                mates[:, 1].copy(),
+                opps[:, 0].copy(),
+                opps[:, 1].copy(),
+                keeper,
+                float(self.reach),
+                p.robot_speed,
+                opps[:, 0].copy(),
+                opps[:, 1].copy(),
+                field_opps[:, 0].copy(),
+                field_opps[:, 1].copy(),
+                keeper_x,
+                ghw,
+                keeper >= 0,
+                p.opponent_radius,
+                TEAM_HEURISTIC_CODES[self.heuristic],
+                inv_vmax,
+                kind,
+                speed,
+                decel,
+                drag,
+                has_setup,
+                w_overhead,
+                w_turn,
+                w_detour,
+                w_walk,
+                kicker,
+                ring.heading_rad,
+                ring.ball_offset_rad,
+            )
         )
         plan_ms = (time.perf_counter() - t0) * 1e3
         if not found:
@@ -278,6 +329,7 @@ class TeamPlanner:
             ready,
             receiver,
             contested,
+            opp_time,
             opps,
             field_opps,
             keeper,
@@ -318,6 +370,7 @@ class TeamPlanner:
         ready: np.ndarray,
         receiver: np.ndarray,
         contested: np.ndarray,
+        opp_time: np.ndarray,
         opps: np.ndarray,
         field_opps: np.ndarray,
         keeper: int,
@@ -326,12 +379,20 @@ class TeamPlanner:
         """Rebuild the kicks from the search's path, recomputing times and risks."""
         grid, ring, p = self.grid, self.ring, self.params
         model = p.ball_model
+        walk = p.walk_model
+        has_setup = not walk.is_straight_line
+        w_overhead, _, w_turn, w_detour, w_walk = walk.kernel_args()
         goal_x = self.field.half_length
         ghw = self.field.goal_half_width
         ny = grid.ny
         n_cells = grid.n_cells
-        kicks: list[TeamKick] = []
-        kick_time = start_ready
+        mx, my = mates[:, 0].copy(), mates[:, 1].copy()
+        rows: list[dict[str, Any]] = []
+        # Per kick, whether an opponent steals the ball at its kicking cell during our
+        # kicker's set-up (the reception of the kick before it is then lost).
+        stolen: list[bool] = []
+        kick_time = start_ready  # the label: the ball there and our receiver there
+        ready_from = start_ready  # our straight kicker's walk to the kicking cell
         who = kicker
         for k in range(len(offs)):
             s = int(states[k])
@@ -365,18 +426,39 @@ class TeamPlanner:
             )
             kick_type = self.kick_types[int(ring.type_index[o])]
             heading = math.atan2(seg.to_xy[1] - y0, seg.to_xy[0] - x0)
-            if kick_type.lateral:
+            alpha = math.radians(kick_type.ball_offset_deg)
+            u = ring.stance_u[o]
+            if has_setup:
+                # The search's own kernels, so the times and the races agree to the bit.
+                if kick_type.lateral:
+                    pose = [pose_to(x0, y0, float(mx[m]), float(my[m])) for m in range(len(mx))]
+                    done, who, side = lateral_setup(
+                        x0, y0, *map(float, u), float(ring.heading_rad[o]), float(alpha), mx,
+                        my, np.array([q[0] for q in pose]), np.array([q[1] for q in pose]),
+                        self.reach, p.robot_speed, w_overhead, w_turn, w_detour, w_walk,
+                    )  # fmt: skip
+                    who = int(who)
+                    heading = heading - alpha if side == 0 else heading + alpha
+                else:
+                    dist, bearing = pose_to(x0, y0, float(mx[who]), float(my[who]))
+                    done = ready_from + setup_time(
+                        w_overhead, w_turn, w_detour, w_walk, dist, bearing,
+                        float(ring.heading_rad[o]),
+                    )  # fmt: skip
+                raced = k > 0 and not rows[-1]["contested"]
+                stolen.append(raced and opponent_first(float(opp_time[s]), float(done)))
+                kick_time = max(kick_time, float(done))
+            elif kick_type.lateral:
                 # The kick waits for our first robot at a stance beside the ball (the
                 # search's own kernel, so the times agree to the bit).
-                u = ring.stance_u[o]
-                mx, my = mates[:, 0].copy(), mates[:, 1].copy()
                 st, who = stance_time(x0, y0, *map(float, u), mx, my, self.reach, p.robot_speed)
                 who = int(who)
                 kick_time = max(kick_time, float(st))
                 d1 = math.hypot(x0 + self.reach * u[0] - mx[who], y0 + self.reach * u[1] - my[who])
                 d2 = math.hypot(x0 + self.reach * u[2] - mx[who], y0 + self.reach * u[3] - my[who])
-                alpha = math.radians(kick_type.ball_offset_deg)
                 heading = heading - alpha if d1 <= d2 else heading + alpha
+            if not has_setup:
+                stolen.append(False)
             arrival = kick_time + model.travel_time(ell, travelled)
             if is_goal:
                 rec, lost, next_kick = None, False, arrival
@@ -384,23 +466,27 @@ class TeamPlanner:
                 c = ti * ny + tj
                 rec, lost = int(receiver[c]), bool(contested[c])
                 next_kick = max(arrival, float(ready[c]))
-            kicks.append(
-                TeamKick(
-                    from_xy=seg.from_xy,
-                    to_xy=seg.to_xy,
-                    length=ell,
-                    kick_type=kick_type.name,
-                    kicker=who,
-                    receiver=rec,
-                    kick_time_s=kick_time,
-                    arrival_time_s=arrival,
-                    zones=zones,
-                    contested=lost,
-                    goal=is_goal,
-                    travelled=travelled,
-                    kicker_heading_rad=math.atan2(math.sin(heading), math.cos(heading)),
-                )
+                ready_from = float(ready[c])
+            rows.append(
+                {
+                    "from_xy": seg.from_xy,
+                    "to_xy": seg.to_xy,
+                    "length": ell,
+                    "kick_type": kick_type.name,
+                    "kicker": who,
+                    "receiver": rec,
+                    "kick_time_s": kick_time,
+                    "arrival_time_s": arrival,
+                    "zones": zones,
+                    "contested": lost,
+                    "goal": is_goal,
+                    "travelled": travelled,
+                    "kicker_heading_rad": math.atan2(math.sin(heading), math.cos(heading)),
+                }
             )
             kick_time = next_kick
             who = rec if rec is not None else who
-        return tuple(kicks)
+        # A reception is lost if the opponent is first at it or steals during the set-up.
+        for k in range(len(rows) - 1):
+            rows[k]["contested"] = rows[k]["contested"] or stolen[k + 1]
+        return tuple(TeamKick(**row) for row in rows)

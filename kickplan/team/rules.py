@@ -3,6 +3,7 @@
 Who of ours gets to a cell first and whether an opponent beats it (every robot
 walking straight from where it stands, the keeper held on its line), when our
 first robot stands where a lateral kick needs it and so when that kick leaves,
+what the walk model's set-up adds to our kicker's time (:func:`setup_time`),
 and how many opponent zones a kick's path enters. :mod:`kickplan.team.search`
 calls them while it searches; ``tests/reference_team.py`` writes the same rules
 again.
@@ -14,6 +15,7 @@ import math
 
 from kickplan.jit import kernel
 from kickplan.search import segment_point_distance
+from kickplan.walkmodel import turn_time
 
 __all__ = [
     "arrival_time",
@@ -25,6 +27,9 @@ __all__ = [
     "zones_near",
     "stance_time",
     "lateral_departure",
+    "pose_to",
+    "setup_time",
+    "lateral_setup",
 ]
 
 _TIE_EPS = 1e-12  # the 2D game's tie margin: an opponent must be strictly first
@@ -53,7 +58,8 @@ def arrival_time(x, y, rx, ry, reach, speed):
 
 @kernel()
 def cell_time(x, y, mate_x, mate_y, opp_x, opp_y, keeper, goal_half_width, reach, speed):
-    """At (x, y): our first receiver's time [s], its index, and whether an opponent is first.
+    """At (x, y): our first receiver's time [s], its index, whether an opponent is first,
+    and the first opponent's time [s] (inf without one).
 
     Every robot walks straight from where it stands at ``speed`` [m/s] and has
     the ball once within ``reach`` [m]; the keeper (index ``keeper`` into the
@@ -67,26 +73,32 @@ def cell_time(x, y, mate_x, mate_y, opp_x, opp_y, keeper, goal_half_width, reach
         if t < best:
             best = t
             who = m
-    lost = False
+    theirs = math.inf
     for k in range(opp_x.shape[0]):
         if k == keeper:
             t = keeper_time(x, y, opp_x[k], opp_y[k], goal_half_width, reach, speed)
         else:
             t = arrival_time(x, y, opp_x[k], opp_y[k], reach, speed)
-        if t < best - _TIE_EPS:
-            lost = True
-            break
-    return best, who, lost
+        if t < theirs:
+            theirs = t
+    return best, who, theirs < best - _TIE_EPS, theirs
 
 
 @kernel()
-def touch(c, x, y, ready, receiver, contested, known, mate_x, mate_y, opp_x, opp_y, keeper,
-           goal_half_width, reach, speed):  # fmt: skip
+def touch(c, x, y, ready, receiver, contested, opp_time, known, mate_x, mate_y, opp_x, opp_y,
+           keeper, goal_half_width, reach, speed):  # fmt: skip
     """Fill cell ``c``'s entries (centre x, y) of the lazily computed per-cell arrays."""
-    ready[c], receiver[c], contested[c] = cell_time(
+    ready[c], receiver[c], contested[c], opp_time[c] = cell_time(
         x, y, mate_x, mate_y, opp_x, opp_y, keeper, goal_half_width, reach, speed
     )
     known[c] = True
+
+
+def opponent_first(opp_time: float, done: float) -> bool:
+    """Whether an opponent at ``opp_time`` [s] touches the ball before our kicker is done
+    at ``done`` [s] (strictly first, the 2D game's margin); :func:`team_search` writes
+    the same test inline."""
+    return opp_time < done - _TIE_EPS
 
 
 @kernel()
@@ -152,3 +164,66 @@ def lateral_departure(label, x, y, ux1, uy1, ux2, uy2, mate_x, mate_y, reach, sp
     """
     st, _ = stance_time(x, y, ux1, uy1, ux2, uy2, mate_x, mate_y, reach, speed)
     return st if st > label else label
+
+
+#: A robot closer than this [m] to the ball has no way to turn along
+#: (:func:`kickplan.walkmodel.approach_turn`'s 1 mm rule).
+_ON_BALL_M = 1e-3
+
+
+@kernel()
+def pose_to(x, y, rx, ry):
+    """Distance [m] and bearing [rad] from a robot at (rx, ry) to the ball at (x, y): the
+    way the walk model measures its turn from. One kernel for the search and the plan's
+    rebuild, so both see the same bits."""
+    return math.hypot(x - rx, y - ry), math.atan2(y - ry, x - rx)
+
+
+@kernel()
+def setup_time(overhead_s, turn_s_per_rad, detour_s, walk_s, distance, bearing, heading):
+    """The walk model's set-up [s] of a kick with the kicker's heading ``heading`` [rad],
+    for a robot that started ``distance`` [m] from the ball along ``bearing`` [rad]
+    (:func:`pose_to`): ``overhead_s`` plus :func:`kickplan.walkmodel.turn_time` of the
+    turn between its way to the ball and the heading. Everything of the model but the
+    walk itself, which the team planner races at ``robot_speed`` (opponents too).
+    """
+    turn = 0.0
+    if distance >= _ON_BALL_M:
+        d = heading - bearing
+        turn = abs(math.atan2(math.sin(d), math.cos(d)))
+    return overhead_s + turn_time(turn_s_per_rad, detour_s, walk_s, distance, turn)
+
+
+@kernel()
+def lateral_setup(x, y, ux1, uy1, ux2, uy2, heading, alpha, mate_x, mate_y, mate_dist,
+                  mate_bearing, reach, speed, overhead_s, turn_s_per_rad, detour_s,
+                  walk_s):  # fmt: skip
+    """With a walk model: when our first robot is done setting up a lateral kick from the
+    cell at (x, y) along ``heading`` [rad] [s], its index, and its stance (0 or 1).
+
+    Each robot walks to a stance (:func:`stance_time`'s) and sets up facing the kick
+    turned by the type's ball offset ``alpha`` [rad], away from that stance's side
+    (heading − alpha at the first stance, + alpha at the second); ``mate_dist`` and
+    ``mate_bearing`` are each robot's :func:`pose_to` the cell. The least sum wins;
+    the first stance, then the first index, on a tie.
+    """
+    best = math.inf
+    who = 0
+    side = 0
+    for m in range(mate_x.shape[0]):
+        t1 = math.hypot(x + reach * ux1 - mate_x[m], y + reach * uy1 - mate_y[m]) / speed
+        t1 += setup_time(overhead_s, turn_s_per_rad, detour_s, walk_s, mate_dist[m],
+                         mate_bearing[m], heading - alpha)  # fmt: skip
+        t2 = math.hypot(x + reach * ux2 - mate_x[m], y + reach * uy2 - mate_y[m]) / speed
+        t2 += setup_time(overhead_s, turn_s_per_rad, detour_s, walk_s, mate_dist[m],
+                         mate_bearing[m], heading + alpha)  # fmt: skip
+        t = t1
+        s = 0
+        if t2 < t1:
+            t = t2
+            s = 1
+        if t < best:
+            best = t
+            who = m
+            side = s
+    return best, who, side

@@ -35,7 +35,15 @@ from kickplan.jit import kernel
 from kickplan.search import _goal_distance as goal_distance  # noqa: PLC2701
 from kickplan.search import walk_back
 from kickplan.team.heap import heap_compact, heap_pop, heap_push
-from kickplan.team.rules import count_zones_first, lateral_departure, touch, zones_near
+from kickplan.team.rules import (
+    count_zones_first,
+    lateral_departure,
+    lateral_setup,
+    pose_to,
+    setup_time,
+    touch,
+    zones_near,
+)
 
 __all__ = ["team_search", "TEAM_HEURISTIC_CODES", "LOSS_RISK"]
 
@@ -47,6 +55,25 @@ TEAM_HEURISTIC_CODES = {"admissible": 1, "zero": 0}
 LOSS_RISK = 1 << 20
 
 _GOAL_EPS = 1e-9  # SPEC: goal-line crossing tolerance at the posts
+_TIE_EPS = 1e-12  # the 2D game's tie margin (rules.py): an opponent must be strictly first
+
+
+@kernel()
+def departure_done(o, x0, y0, ready_s, dist_s, bear_s, off_lateral, stance_x1, stance_y1,
+                   stance_x2, stance_y2, off_heading, off_alpha, mate_x, mate_y, mate_dist,
+                   mate_bearing, reach, robot_speed, walk_overhead, walk_turn, walk_detour,
+                   walk_walk):  # fmt: skip
+    """With a walk model: when our kicker is done setting up offset ``o``'s kick from the
+    cell at (x0, y0) [s]. A straight kick: the state's kicker, ready at ``ready_s``,
+    having walked ``dist_s`` along ``bear_s``; a lateral kick: :func:`lateral_setup`."""
+    if off_lateral[o]:
+        done, _, _ = lateral_setup(x0, y0, stance_x1[o], stance_y1[o], stance_x2[o],
+                                   stance_y2[o], off_heading[o], off_alpha[o], mate_x, mate_y,
+                                   mate_dist, mate_bearing, reach, robot_speed, walk_overhead,
+                                   walk_turn, walk_detour, walk_walk)  # fmt: skip
+        return done
+    return ready_s + setup_time(walk_overhead, walk_turn, walk_detour, walk_walk, dist_s,
+                                bear_s, off_heading[o])  # fmt: skip
 
 
 @kernel()
@@ -92,6 +119,14 @@ def team_search(
     model_speed,
     model_decel,
     model_drag,
+    has_setup,
+    walk_overhead,
+    walk_turn,
+    walk_detour,
+    walk_walk,
+    start_kicker,
+    off_heading,
+    off_alpha,
 ):
     """Search from the start cell to the goal.
 
@@ -107,11 +142,25 @@ def team_search(
     cell's centre, at ``reach``): max(label, stance time), again non-decreasing in
     the label, so the search stays exact.
 
+    With a walk model that has set-up terms (``has_setup``; ``walk_*`` its
+    overhead, s/rad, detour and walk terms) a kick leaves when the ball is there
+    and our kicker is done setting up for it: max(label, done) with done = the
+    kicker's straight walk + :func:`setup_time` for the edge's heading
+    (``off_heading``; a lateral kick turned by ``off_alpha``, its kicker and
+    stance from :func:`lateral_setup`). A straight kick is made by the cell's
+    first receiver (the start's by ``start_kicker``). The label stays the
+    reception time, non-decreasing along edges as before, so the search is exact.
+    The race at a cell is then judged on the edge that leaves it, since done
+    depends on the kick's direction: an opponent there strictly before done
+    (``opp_time``) touches the ball first and steals it, a lost reception
+    (``LOSS_RISK``) unless the reception is already lost. The start is not raced,
+    as without a walk model. Opponents keep their bare walk-and-touch.
+
     Each cell's receiver time and contest (:func:`cell_time`) is computed the
     first time an edge reaches it: most of the field is never touched.
 
     Returns ``(found, risk, time, expanded, path_states, path_offsets, ready,
-    receiver, contested)``; the path lists, from the first kick on, the state
+    receiver, contested, opp_time)``; the path lists, from the first kick on, the state
     each kick leaves (the start is ``nx * ny``) and the ring offset it uses; the
     per-cell arrays are valid for the cells the search touched (the path's).
     """
@@ -128,7 +177,14 @@ def team_search(
     ready = np.empty(n_cells)
     receiver = np.empty(n_cells, np.int64)
     contested = np.zeros(n_cells, np.bool_)
+    opp_time = np.empty(n_cells)
     known = np.zeros(n_cells, np.bool_)
+    n_mates = mate_x.shape[0]
+    mate_dist = np.empty(n_mates)
+    mate_bearing = np.empty(n_mates)
+    any_lateral = False
+    for o in range(off_di.shape[0]):
+        any_lateral = any_lateral or off_lateral[o]
 
     off_time = np.empty(n_off)
     longest = 0.0
@@ -177,8 +233,9 @@ def team_search(
                     continue
                 c = i * ny + j
                 if not known[c]:
-                    touch(c, x, y, ready, receiver, contested, known, mate_x, mate_y, opp_x,
-                           opp_y, keeper, keeper_half_width, reach, robot_speed)  # fmt: skip
+                    touch(c, x, y, ready, receiver, contested, opp_time, known, mate_x, mate_y,
+                          opp_x, opp_y, keeper, keeper_half_width, reach,
+                          robot_speed)  # fmt: skip
                 if not contested[c]:
                     far_risk = 0
                     break
@@ -232,6 +289,23 @@ def team_search(
         # Zone tests of the first kick start at the ball; later kicks at the cell centre.
         sdx = ball_dx if s == start else 0.0
         sdy = ball_dy if s == start else 0.0
+        # The set-up's per-state part: who kicks straight from here, from how far and
+        # along which way it came, and whether an opponent can steal during its set-up.
+        raced = False
+        theirs = np.inf
+        ready_s = gs
+        dist_s = 0.0
+        bear_s = 0.0
+        if has_setup:
+            who = start_kicker if s == start else receiver[s]
+            ready_s = start_ready if s == start else ready[s]
+            dist_s, bear_s = pose_to(x0, y0, mate_x[who], mate_y[who])
+            if s != start and not contested[s]:
+                raced = True
+                theirs = opp_time[s]
+            if any_lateral:
+                for m in range(n_mates):
+                    mate_dist[m], mate_bearing[m] = pose_to(x0, y0, mate_x[m], mate_y[m])
         for o in range(n_off):
             ti = ci + off_di[o]
             tj = cj + off_dj[o]
@@ -242,16 +316,28 @@ def team_search(
                 x1 = x_min + cell * (ti + 0.5)
                 y1 = y_min + cell * (tj + 0.5)
                 if not known[child]:
-                    touch(child, x1, y1, ready, receiver, contested, known, mate_x, mate_y,
-                           opp_x, opp_y, keeper, keeper_half_width, reach, robot_speed)  # fmt: skip
+                    touch(child, x1, y1, ready, receiver, contested, opp_time, known, mate_x,
+                          mate_y, opp_x, opp_y, keeper, keeper_half_width, reach,
+                          robot_speed)  # fmt: skip
                 dep = gs
-                if off_lateral[o]:  # only for edges still open: the stance walk costs time
+                stolen = False
+                if has_setup:
+                    done = departure_done(o, x0, y0, ready_s, dist_s, bear_s, off_lateral,
+                                          stance_x1, stance_y1, stance_x2, stance_y2,
+                                          off_heading, off_alpha, mate_x, mate_y, mate_dist,
+                                          mate_bearing, reach, robot_speed, walk_overhead,
+                                          walk_turn, walk_detour, walk_walk)  # fmt: skip
+                    dep = done if done > gs else gs
+                    stolen = raced and theirs < done - _TIE_EPS
+                elif off_lateral[o]:  # only for edges still open: the stance walk costs time
                     dep = lateral_departure(gs, x0, y0, stance_x1[o], stance_y1[o], stance_x2[o],
                                             stance_y2[o], mate_x, mate_y, reach,
                                             robot_speed)  # fmt: skip
                 at = dep + off_time[o]
                 kick_t = at if at >= ready[child] else ready[child]
                 r = rs + LOSS_RISK if contested[child] else rs
+                if stolen:
+                    r += LOSS_RISK
                 # Zones only add risk: count them only when the label could still improve.
                 if r > risk[child] or (r == risk[child] and kick_t >= g[child]):
                     continue
@@ -284,17 +370,27 @@ def team_search(
                     continue
                 s_travel = t * off_len[o]
                 dep = gs
-                if off_lateral[o]:  # only for edges still open: the stance walk costs time
+                stolen = False
+                if has_setup:
+                    done = departure_done(o, x0, y0, ready_s, dist_s, bear_s, off_lateral,
+                                          stance_x1, stance_y1, stance_x2, stance_y2,
+                                          off_heading, off_alpha, mate_x, mate_y, mate_dist,
+                                          mate_bearing, reach, robot_speed, walk_overhead,
+                                          walk_turn, walk_detour, walk_walk)  # fmt: skip
+                    dep = done if done > gs else gs
+                    stolen = raced and theirs < done - _TIE_EPS
+                elif off_lateral[o]:  # only for edges still open: the stance walk costs time
                     dep = lateral_departure(gs, x0, y0, stance_x1[o], stance_y1[o], stance_x2[o],
                                             stance_y2[o], mate_x, mate_y, reach,
                                             robot_speed)  # fmt: skip
                 at = dep + travel_time(
                     model_kind, model_speed, model_decel, model_drag, off_len[o], s_travel
                 )
-                if rs > risk[goal] or (rs == risk[goal] and at >= g[goal]):
+                rg = rs + LOSS_RISK if stolen else rs
+                if rg > risk[goal] or (rg == risk[goal] and at >= g[goal]):
                     continue
                 xc = x0 + t * (x1 - x0)
-                r = rs + count_zones_first(
+                r = rg + count_zones_first(
                     x0 + sdx, y0 + sdy, xc + sdx, yc + sdy, near_x, near_y, nz, opponent_radius
                 )
                 if r < risk[goal] or (r == risk[goal] and at < g[goal]):
@@ -310,6 +406,6 @@ def team_search(
 
     if not found:
         empty = np.empty(0, np.int64)
-        return False, 0, np.inf, expanded, empty, empty, ready, receiver, contested
+        return False, 0, np.inf, expanded, empty, empty, ready, receiver, contested, opp_time
     states, offs = walk_back(parent, parent_off, start, goal)
-    return True, risk[goal], g[goal], expanded, states, offs, ready, receiver, contested
+    return True, risk[goal], g[goal], expanded, states, offs, ready, receiver, contested, opp_time
