@@ -110,3 +110,20 @@ def test_plan_team_bad_kick_types(tmp_path, capsys, argv, message) -> None:
     assert main(["plan", str(path), *argv]) == 2
     captured = capsys.readouterr()
     assert message in captured.err and captured.out == ""
+
+
+def test_plan_team_with_a_walk_model(tmp_path, capsys) -> None:
+    """--walk-model reaches the team planner: every kick waits for its kicker's set-up;
+    with a 3 s overhead the first kick leaves 3 s later."""
+    wm = tmp_path / "wm.json"
+    wm.write_text('{"speed_m_s": 0.25, "overhead_s": 3.0}')
+    path = _write(tmp_path, {**SPEC_EXAMPLE, "opponent_goalkeeper": 3})
+    assert main(["plan", str(path), "--planner", "team", "--json"]) == 0
+    bare = json.loads(capsys.readouterr().out)
+    assert main(["plan", str(path), "--planner", "team", "--json", "--walk-model", str(wm)]) == 0
+    walk = json.loads(capsys.readouterr().out)
+    assert walk["status"] == "ok"
+    assert walk["kicks"][0]["kick_time"] == pytest.approx(bare["kicks"][0]["kick_time"] + 3.0)
+    # Every kick of any plan leaves at least 3 s later than it did without the set-up
+    # (by induction over its kicks), so the optimum is at least 3 s later too.
+    assert walk["cost"] >= bare["cost"] + 3.0 - 1e-9

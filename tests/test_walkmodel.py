@@ -269,15 +269,6 @@ def test_a_short_real_calibration_writes_a_usable_model(tmp_path: Path, capsys) 
     assert "walk model: t = " in capsys.readouterr().out
 
 
-def test_the_team_planner_refuses_a_walk_model(tmp_path: Path, capsys) -> None:
-    wm = tmp_path / "wm.json"
-    wm.write_text('{"speed_m_s": 0.2}')
-    assert main(["plan", "--example", "--planner", "team", "--walk-model", str(wm)]) == 2
-    assert capsys.readouterr().err.strip() == (
-        "kickplan plan: error: --walk-model: is for --planner paper; the team planner has none"
-    )
-
-
 def test_the_robust_fit_is_not_lifted_by_a_few_stalled_approaches() -> None:
     rng = np.random.default_rng(1)
     d = rng.uniform(0.3, 2.5, 40)

@@ -88,7 +88,10 @@ def add_walk_model_option(parser: argparse.ArgumentParser) -> None:
             "approach-time model for the planner: 'calibrated' (the one shipped in "
             "kickplan/data/walk_model.json, measured by `kickplan calibrate walk`) or a "
             "walk_model.json that command wrote (overhead + distance / speed + turn to "
-            "face the kick; docs/formats.md). By default none: the paper's straight line "
+            "face the kick; docs/formats.md). The paper planner prices the first kick's "
+            "approach with it; the team planner (--planner team, strategy team) adds its "
+            "set-up (all but d / speed) to our kicker's straight walk on every kick, "
+            "opponents keep their bare walk. By default none: the paper's straight line "
             "at robot_speed (0.25 m/s)"
         ),
     )

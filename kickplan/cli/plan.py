@@ -174,10 +174,6 @@ class _PlannerCache:
         self._cache: dict[Any, Planner] = {}
         if kick_types is not None and planner != "team":
             raise InvalidInput("--kick-types", "needs --planner team")
-        if walk_model is not None and planner == "team":
-            # The team planner races both teams' robots on straight walks; the walk model
-            # is our kicker's approach to a kick, not an opponent's walk to a ball.
-            raise InvalidInput("--walk-model", "is for --planner paper; the team planner has none")
         self.team = (
             TeamPlannerCache(team_heuristic(heuristic), team_kick_types(kick_types))
             if planner == "team"

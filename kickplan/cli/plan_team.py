@@ -90,7 +90,7 @@ def format_team_plan(plan: TeamPlan, scenario: Scenario) -> str:
         if k.zones:
             notes.append(f"enters {k.zones} opponent zone(s)")
         if k.contested:
-            notes.append("an opponent gets there first")
+            notes.append("an opponent gets there before our kick")
         if k.goal:
             notes.append("GOAL")
         receiver = "-" if k.receiver is None else str(k.receiver)
