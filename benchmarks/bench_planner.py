@@ -4,6 +4,7 @@ Run from the repository root (prints a table; not a test)::
 
     python benchmarks/bench_planner.py              # 1000 scenarios, 100 for networkx
     python benchmarks/bench_planner.py --n 200 --nx 20 --skip-cli   # a quick look
+    python benchmarks/bench_planner.py --team-only --walk-model calibrated
 
 What it measures, pinned to one core (``os.sched_setaffinity(0, {0})``, inherited by
 the subprocesses):
@@ -27,7 +28,9 @@ the subprocesses):
    and ``zero``; the same columns, plus the
    share of plans that must take a risk (their search first proves that no
    risk-free plan exists), and ``Planner`` ``paper`` {4} timed again in the same
-   run as the peer.
+   run as the peer. ``--walk-model calibrated`` (or a walk_model.json) plans the
+   team rows with that walk model's set-up on every kick (the peer keeps the
+   straight line).
 
 Targets (from the issue): p50 <= 0.5 ms (4 m), <= 2 ms ({2}, {2, 4}); p99 <= 5 ms;
 networkx ratio >= 100x; first plan in a new process <= 1.5 s. Team (issue 16):
@@ -57,7 +60,8 @@ sys.path.insert(0, str(ROOT / "tests"))  # the SPEC reference graph
 import networkx as nx  # noqa: E402
 import reference_graph as ref  # noqa: E402
 
-from kickplan import Planner, TeamPlanner  # noqa: E402
+from kickplan import Planner, PlannerParams, TeamPlanner  # noqa: E402
+from kickplan.cli.common import resolve_walk_model  # noqa: E402
 from kickplan.team import DEFAULT_KICK_TYPES, LATERAL_KICK, kick_types_from_lengths  # noqa: E402
 
 KICK_SETS = ((4.0,), (2.0,), (2.0, 4.0))
@@ -259,8 +263,10 @@ def team_layouts(n: int, seed: int) -> list:
     return [make_layout("random" if k % 2 == 0 else "attack", k // 2, seed) for k in range(n)]
 
 
-def time_team(kick_types, heuristic: str, layouts: list, warmup: int = 50) -> dict:
-    planner = TeamPlanner(kick_types=kick_types, heuristic=heuristic)
+def time_team(kick_types, heuristic: str, layouts: list, warmup: int = 50, params=None) -> dict:
+    planner = TeamPlanner(
+        kick_types=kick_types, heuristic=heuristic, params=params or PlannerParams()
+    )
     for lay in layouts[:warmup]:
         planner.plan(lay.ball, lay.teammates, lay.opponents, lay.goalkeeper)
     plan_ms, wall_ms, cpu_ms, expanded, risky = [], [], [], [], []
@@ -284,9 +290,16 @@ def time_team(kick_types, heuristic: str, layouts: list, warmup: int = 50) -> di
     }
 
 
-def print_team(n: int, seed: int) -> None:
+def print_team(n: int, seed: int, walk_model: str | None = None) -> None:
     layouts = team_layouts(n, seed)
-    print(f"5. TeamPlanner.plan after warm-up on the same {n} layouts (times in ms)")
+    params = resolve_walk_model(walk_model, PlannerParams())
+    wm = params.walk_model
+    model = (
+        "the straight-line walk model"
+        if wm.is_straight_line
+        else f"the walk model {wm.to_dict()} from {wm.source}"
+    )
+    print(f"5. TeamPlanner.plan after warm-up on the same {n} layouts (times in ms), {model}")
     print(
         f"{'kick types':<17}{'heuristic':<11}{'plan_ms p50':>12}{'p99':>8}{'wall p50':>10}"
         f"{'p99':>8}{'max':>8}{'cpu p50':>9}{'p99':>8}{'exp p50':>9}{'p99':>7}{'risky':>7}"
@@ -297,7 +310,7 @@ def print_team(n: int, seed: int) -> None:
         for heur in ("admissible", "zero"):
             if heur == "zero" and name != "{4}":
                 continue  # Dijkstra on the larger rings adds nothing but minutes
-            r = time_team(types, heur, layouts)
+            r = time_team(types, heur, layouts, params=params)
             w50, w99 = pct(r["wall_ms"], 50), pct(r["wall_ms"], 99)
             targets = []
             if heur == "admissible" and name in TEAM_P50_TARGET_MS:
@@ -353,6 +366,13 @@ def main() -> None:
     ap.add_argument(
         "--team-only", action="store_true", help="only section 5 (the team planner, with its peer)"
     )
+    ap.add_argument(
+        "--walk-model",
+        metavar="MODEL",
+        default=None,
+        help="section 5's team planner with this walk model ('calibrated' or a "
+        "walk_model.json; default None: the straight line); the peer keeps the straight line",
+    )
     args = ap.parse_args()
 
     try:
@@ -371,7 +391,7 @@ def main() -> None:
     )
     print()
     if args.team_only:
-        print_team(len(scen), args.seed)
+        print_team(len(scen), args.seed, args.walk_model)
         return
     print("1. Planner.plan after warm-up (times in ms)")
     header = (
@@ -421,7 +441,7 @@ def main() -> None:
                 )
         print()
 
-    print_team(len(scen), args.seed)
+    print_team(len(scen), args.seed, args.walk_model)
 
     if not args.skip_cli:
         inner, outer = time_first_plan()

@@ -89,9 +89,11 @@ class TeamRing:
         lateral: whether the offset's type is a lateral kick (its kicker needs a stance).
         stance_u: (n, 4) unit vectors from the ball to the two stances of a lateral
             kick along the offset (x1, y1, x2, y2; zeros for straight kicks).
-        heading_rad: the kick direction atan2(dj, di) of each offset [rad] (the walk
-            model's set-up turns to it).
-        ball_offset_rad: each offset's type's ball offset [rad] (0 for straight kicks).
+        heading_u: (n, 4) unit vectors of the kicker's heading at the kick (cos, sin) at
+            the first stance, then at the second: the kick direction atan2(dj, di) turned
+            by the type's ball offset α, by −α at the first stance and +α at the second
+            (both the kick direction for a straight kick). The walk model's set-up turns
+            to it.
     """
 
     di: np.ndarray
@@ -100,8 +102,7 @@ class TeamRing:
     type_index: np.ndarray
     lateral: np.ndarray
     stance_u: np.ndarray
-    heading_rad: np.ndarray
-    ball_offset_rad: np.ndarray
+    heading_u: np.ndarray
 
     @classmethod
     def build(cls, kick_types: Sequence[KickType], cell: float) -> TeamRing:
@@ -127,8 +128,12 @@ class TeamRing:
                 # The ball lies along θ + β from the stance, so the stance is along θ + β + π.
                 stance_u[n] = (-math.cos(theta + b1), -math.sin(theta + b1),
                                -math.cos(theta + b2), -math.sin(theta + b2))  # fmt: skip
-        heading = np.arctan2(dj.astype(np.float64), di.astype(np.float64))
-        alpha = np.array([math.radians(kick_types[k].ball_offset_deg) for k in type_index])
+        heading_u = np.zeros((len(offs), 4))
+        for n, (o, k) in enumerate(zip(offs, type_index)):
+            theta = math.atan2(o[1], o[0])
+            alpha = math.radians(kick_types[k].ball_offset_deg)
+            heading_u[n] = (math.cos(theta - alpha), math.sin(theta - alpha),
+                            math.cos(theta + alpha), math.sin(theta + alpha))  # fmt: skip
         return cls(
             di,
             dj,
@@ -136,8 +141,7 @@ class TeamRing:
             type_index,
             lateral.reshape(-1).astype(np.bool_),
             stance_u,
-            heading,
-            alpha.reshape(-1).astype(np.float64),
+            heading_u,
         )
 
 
@@ -309,8 +313,10 @@ class TeamPlanner:
                 w_detour,
                 w_walk,
                 kicker,
-                ring.heading_rad,
-                ring.ball_offset_rad,
+                np.ascontiguousarray(ring.heading_u[:, 0]),
+                np.ascontiguousarray(ring.heading_u[:, 1]),
+                np.ascontiguousarray(ring.heading_u[:, 2]),
+                np.ascontiguousarray(ring.heading_u[:, 3]),
             )
         )
         plan_ms = (time.perf_counter() - t0) * 1e3
@@ -430,21 +436,23 @@ class TeamPlanner:
             u = ring.stance_u[o]
             if has_setup:
                 # The search's own kernels, so the times and the races agree to the bit.
+                hu = tuple(map(float, ring.heading_u[o]))
                 if kick_type.lateral:
-                    pose = [pose_to(x0, y0, float(mx[m]), float(my[m])) for m in range(len(mx))]
+                    pose = np.array(
+                        [pose_to(x0, y0, float(mx[m]), float(my[m])) for m in range(len(mx))]
+                    )
                     done, who, side = lateral_setup(
-                        x0, y0, *map(float, u), float(ring.heading_rad[o]), float(alpha), mx,
-                        my, np.array([q[0] for q in pose]), np.array([q[1] for q in pose]),
-                        self.reach, p.robot_speed, w_overhead, w_turn, w_detour, w_walk,
+                        x0, y0, *map(float, u), *hu, mx, my, pose[:, 0].copy(),
+                        pose[:, 1].copy(), pose[:, 2].copy(), self.reach, p.robot_speed,
+                        w_overhead, w_turn, w_detour, w_walk,
                     )  # fmt: skip
                     who = int(who)
                     heading = heading - alpha if side == 0 else heading + alpha
                 else:
-                    dist, bearing = pose_to(x0, y0, float(mx[who]), float(my[who]))
+                    dist, way_c, way_s = pose_to(x0, y0, float(mx[who]), float(my[who]))
                     done = ready_from + setup_time(
-                        w_overhead, w_turn, w_detour, w_walk, dist, bearing,
-                        float(ring.heading_rad[o]),
-                    )  # fmt: skip
+                        w_overhead, w_turn, w_detour, w_walk, dist, way_c, way_s, hu[0], hu[1]
+                    )
                 raced = k > 0 and not rows[-1]["contested"]
                 stolen.append(raced and opponent_first(float(opp_time[s]), float(done)))
                 kick_time = max(kick_time, float(done))

@@ -15,7 +15,7 @@ import math
 
 from kickplan.jit import kernel
 from kickplan.search import segment_point_distance
-from kickplan.walkmodel import turn_time
+from kickplan.walkmodel import AT_POSE_M, turn_time
 
 __all__ = [
     "arrival_time",
@@ -30,6 +30,8 @@ __all__ = [
     "pose_to",
     "setup_time",
     "lateral_setup",
+    "setup_floor",
+    "shot_setup_floor",
 ]
 
 _TIE_EPS = 1e-12  # the 2D game's tie margin: an opponent must be strictly first
@@ -173,39 +175,44 @@ _ON_BALL_M = 1e-3
 
 @kernel()
 def pose_to(x, y, rx, ry):
-    """Distance [m] and bearing [rad] from a robot at (rx, ry) to the ball at (x, y): the
-    way the walk model measures its turn from. One kernel for the search and the plan's
-    rebuild, so both see the same bits."""
-    return math.hypot(x - rx, y - ry), math.atan2(y - ry, x - rx)
+    """Distance [m] from a robot at (rx, ry) to the ball at (x, y) and the unit vector of
+    that way (cos, sin; (1, 0) on the ball): what the walk model measures its turn from.
+    One kernel for the search and the plan's rebuild, so both see the same bits."""
+    d = math.hypot(x - rx, y - ry)
+    if d > 0.0:
+        return d, (x - rx) / d, (y - ry) / d
+    return d, 1.0, 0.0
 
 
 @kernel()
-def setup_time(overhead_s, turn_s_per_rad, detour_s, walk_s, distance, bearing, heading):
-    """The walk model's set-up [s] of a kick with the kicker's heading ``heading`` [rad],
-    for a robot that started ``distance`` [m] from the ball along ``bearing`` [rad]
-    (:func:`pose_to`): ``overhead_s`` plus :func:`kickplan.walkmodel.turn_time` of the
-    turn between its way to the ball and the heading. Everything of the model but the
-    walk itself, which the team planner races at ``robot_speed`` (opponents too).
+def setup_time(overhead_s, turn_s_per_rad, detour_s, walk_s, distance, way_c, way_s, head_c,
+               head_s):  # fmt: skip
+    """The walk model's set-up [s] of a kick with the kicker's heading (``head_c``,
+    ``head_s``: its unit vector), for a robot that started ``distance`` [m] from the ball
+    along the unit vector (``way_c``, ``way_s``) (:func:`pose_to`): ``overhead_s`` plus
+    :func:`kickplan.walkmodel.turn_time` of the turn [rad, 0..π] between the two.
+    Everything of the model but the walk itself, which the team planner races at
+    ``robot_speed`` (opponents too). The turn is atan2(|cross|, dot) of the two unit
+    vectors: one atan2 per edge, no sin or cos (the search calls it on every edge).
     """
     turn = 0.0
     if distance >= _ON_BALL_M:
-        d = heading - bearing
-        turn = abs(math.atan2(math.sin(d), math.cos(d)))
+        turn = math.atan2(abs(head_s * way_c - head_c * way_s), head_c * way_c + head_s * way_s)
     return overhead_s + turn_time(turn_s_per_rad, detour_s, walk_s, distance, turn)
 
 
 @kernel()
-def lateral_setup(x, y, ux1, uy1, ux2, uy2, heading, alpha, mate_x, mate_y, mate_dist,
-                  mate_bearing, reach, speed, overhead_s, turn_s_per_rad, detour_s,
+def lateral_setup(x, y, ux1, uy1, ux2, uy2, hc1, hs1, hc2, hs2, mate_x, mate_y, mate_dist,
+                  mate_c, mate_s, reach, speed, overhead_s, turn_s_per_rad, detour_s,
                   walk_s):  # fmt: skip
     """With a walk model: when our first robot is done setting up a lateral kick from the
-    cell at (x, y) along ``heading`` [rad] [s], its index, and its stance (0 or 1).
+    cell at (x, y) [s], its index, and its stance (0 or 1).
 
     Each robot walks to a stance (:func:`stance_time`'s) and sets up facing the kick
-    turned by the type's ball offset ``alpha`` [rad], away from that stance's side
-    (heading − alpha at the first stance, + alpha at the second); ``mate_dist`` and
-    ``mate_bearing`` are each robot's :func:`pose_to` the cell. The least sum wins;
-    the first stance, then the first index, on a tie.
+    turned by the type's ball offset away from that stance's side: heading unit vector
+    (``hc1``, ``hs1``) at the first stance, (``hc2``, ``hs2``) at the second;
+    ``mate_dist``, ``mate_c``, ``mate_s`` are each robot's :func:`pose_to` the cell.
+    The least sum wins; the first stance, then the first index, on a tie.
     """
     best = math.inf
     who = 0
@@ -213,10 +220,10 @@ def lateral_setup(x, y, ux1, uy1, ux2, uy2, heading, alpha, mate_x, mate_y, mate
     for m in range(mate_x.shape[0]):
         t1 = math.hypot(x + reach * ux1 - mate_x[m], y + reach * uy1 - mate_y[m]) / speed
         t1 += setup_time(overhead_s, turn_s_per_rad, detour_s, walk_s, mate_dist[m],
-                         mate_bearing[m], heading - alpha)  # fmt: skip
+                         mate_c[m], mate_s[m], hc1, hs1)  # fmt: skip
         t2 = math.hypot(x + reach * ux2 - mate_x[m], y + reach * uy2 - mate_y[m]) / speed
         t2 += setup_time(overhead_s, turn_s_per_rad, detour_s, walk_s, mate_dist[m],
-                         mate_bearing[m], heading + alpha)  # fmt: skip
+                         mate_c[m], mate_s[m], hc2, hs2)  # fmt: skip
         t = t1
         s = 0
         if t2 < t1:
@@ -227,3 +234,45 @@ def lateral_setup(x, y, ux1, uy1, ux2, uy2, heading, alpha, mate_x, mate_y, mate
             who = m
             side = s
     return best, who, side
+
+
+#: Slack [rad] and [s] of the set-up floors below: a floor must never exceed a time the
+#: search computes another way, whatever the rounding.
+_FLOOR_SLACK = 1e-9
+
+
+@kernel()
+def setup_floor(overhead_s, walk_s, distance, any_lateral):
+    """The least set-up [s] of any kick from a cell whose first receiver started
+    ``distance`` [m] from it: the overhead, and the walk term from beyond the kick pose
+    (:data:`kickplan.walkmodel.AT_POSE_M`; not with lateral kicks, whose kicker may be
+    another robot, never earlier at its stance than the receiver at the cell)."""
+    t = overhead_s
+    if distance > AT_POSE_M and not any_lateral:
+        t += walk_s
+    return t - _FLOOR_SLACK
+
+
+@kernel()
+def shot_setup_floor(overhead_s, turn_s_per_rad, detour_s, walk_s, distance, way_c, way_s, x,
+                     y, goal_x, goal_half_y, any_lateral):  # fmt: skip
+    """The least set-up [s] of a shot from the cell at (x, y) by its first receiver
+    (:func:`pose_to` gives ``distance`` and the way's unit vector): a goal edge's heading
+    lies between the directions to the two ends of the goal segment |y| <=
+    ``goal_half_y`` at ``goal_x``, so its turn is at least the way's angle to that
+    interval, and :func:`setup_time` grows with the turn. With lateral kicks:
+    :func:`setup_floor`."""
+    if any_lateral or distance < _ON_BALL_M:
+        return setup_floor(overhead_s, walk_s, distance, any_lateral)
+    bearing = math.atan2(way_s, way_c)
+    half = goal_half_y + 1e-6  # the goal-line test's own tolerance is 1e-9 m
+    lo = math.atan2(-half - y, goal_x - x)
+    hi = math.atan2(half - y, goal_x - x)
+    turn = 0.0
+    if bearing < lo or bearing > hi:
+        d_lo = bearing - lo
+        d_hi = bearing - hi
+        turn = min(abs(math.atan2(math.sin(d_lo), math.cos(d_lo))),
+                   abs(math.atan2(math.sin(d_hi), math.cos(d_hi))))  # fmt: skip
+        turn = max(turn - _FLOOR_SLACK, 0.0)
+    return overhead_s + turn_time(turn_s_per_rad, detour_s, walk_s, distance, turn) - _FLOOR_SLACK

@@ -26,6 +26,8 @@ heap orders states by (risk + that bound, f), which stays consistent.
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
 from kickplan.ballmodel import travel_time
@@ -40,7 +42,9 @@ from kickplan.team.rules import (
     lateral_departure,
     lateral_setup,
     pose_to,
+    setup_floor,
     setup_time,
+    shot_setup_floor,
     touch,
     zones_near,
 )
@@ -59,21 +63,23 @@ _TIE_EPS = 1e-12  # the 2D game's tie margin (rules.py): an opponent must be str
 
 
 @kernel()
-def departure_done(o, x0, y0, ready_s, dist_s, bear_s, off_lateral, stance_x1, stance_y1,
-                   stance_x2, stance_y2, off_heading, off_alpha, mate_x, mate_y, mate_dist,
-                   mate_bearing, reach, robot_speed, walk_overhead, walk_turn, walk_detour,
-                   walk_walk):  # fmt: skip
+def departure_done(o, x0, y0, ready_s, dist_s, way_c, way_s, off_lateral, stance_x1, stance_y1,
+                   stance_x2, stance_y2, head_c1, head_s1, head_c2, head_s2, mate_x, mate_y,
+                   mate_dist, mate_c, mate_s, reach, robot_speed, walk_overhead, walk_turn,
+                   walk_detour, walk_walk):  # fmt: skip
     """With a walk model: when our kicker is done setting up offset ``o``'s kick from the
     cell at (x0, y0) [s]. A straight kick: the state's kicker, ready at ``ready_s``,
-    having walked ``dist_s`` along ``bear_s``; a lateral kick: :func:`lateral_setup`."""
+    having walked ``dist_s`` along (``way_c``, ``way_s``); a lateral kick:
+    :func:`lateral_setup`."""
     if off_lateral[o]:
         done, _, _ = lateral_setup(x0, y0, stance_x1[o], stance_y1[o], stance_x2[o],
-                                   stance_y2[o], off_heading[o], off_alpha[o], mate_x, mate_y,
-                                   mate_dist, mate_bearing, reach, robot_speed, walk_overhead,
-                                   walk_turn, walk_detour, walk_walk)  # fmt: skip
+                                   stance_y2[o], head_c1[o], head_s1[o], head_c2[o],
+                                   head_s2[o], mate_x, mate_y, mate_dist, mate_c, mate_s, reach,
+                                   robot_speed, walk_overhead, walk_turn, walk_detour,
+                                   walk_walk)  # fmt: skip
         return done
-    return ready_s + setup_time(walk_overhead, walk_turn, walk_detour, walk_walk, dist_s,
-                                bear_s, off_heading[o])  # fmt: skip
+    return ready_s + setup_time(walk_overhead, walk_turn, walk_detour, walk_walk, dist_s, way_c,
+                                way_s, head_c1[o], head_s1[o])  # fmt: skip
 
 
 @kernel()
@@ -125,8 +131,10 @@ def team_search(
     walk_detour,
     walk_walk,
     start_kicker,
-    off_heading,
-    off_alpha,
+    head_c1,
+    head_s1,
+    head_c2,
+    head_s2,
 ):
     """Search from the start cell to the goal.
 
@@ -145,9 +153,10 @@ def team_search(
     With a walk model that has set-up terms (``has_setup``; ``walk_*`` its
     overhead, s/rad, detour and walk terms) a kick leaves when the ball is there
     and our kicker is done setting up for it: max(label, done) with done = the
-    kicker's straight walk + :func:`setup_time` for the edge's heading
-    (``off_heading``; a lateral kick turned by ``off_alpha``, its kicker and
-    stance from :func:`lateral_setup`). A straight kick is made by the cell's
+    kicker's straight walk + :func:`setup_time` for the kicker's heading
+    (``head_c1``, ``head_s1``: its unit vector, the kick's direction for a
+    straight kick; a lateral kick's at its first and second stance, its kicker
+    and stance from :func:`lateral_setup`). A straight kick is made by the cell's
     first receiver (the start's by ``start_kicker``). The label stays the
     reception time, non-decreasing along edges as before, so the search is exact.
     The race at a cell is then judged on the edge that leaves it, since done
@@ -181,7 +190,8 @@ def team_search(
     known = np.zeros(n_cells, np.bool_)
     n_mates = mate_x.shape[0]
     mate_dist = np.empty(n_mates)
-    mate_bearing = np.empty(n_mates)
+    mate_c = np.empty(n_mates)
+    mate_s = np.empty(n_mates)
     any_lateral = False
     for o in range(off_di.shape[0]):
         any_lateral = any_lateral or off_lateral[o]
@@ -236,9 +246,22 @@ def team_search(
                     touch(c, x, y, ready, receiver, contested, opp_time, known, mate_x, mate_y,
                           opp_x, opp_y, keeper, keeper_half_width, reach,
                           robot_speed)  # fmt: skip
-                if not contested[c]:
-                    far_risk = 0
-                    break
+                if contested[c]:
+                    continue
+                if has_setup:
+                    # With a walk model a shot from here is stolen during its set-up if an
+                    # opponent is there before even the least set-up is done.
+                    # The overhead first: it alone decides most cells, and is cheap.
+                    if opp_time[c] < ready[c] + walk_overhead - 1e-9 - _TIE_EPS:
+                        continue
+                    rd, rc, rs_ = pose_to(x, y, mate_x[receiver[c]], mate_y[receiver[c]])
+                    floor = shot_setup_floor(walk_overhead, walk_turn, walk_detour, walk_walk,
+                                             rd, rc, rs_, x, y, goal_x, goal_half_y,
+                                             any_lateral)  # fmt: skip
+                    if opp_time[c] < ready[c] + floor - _TIE_EPS:
+                        continue
+                far_risk = 0
+                break
             if far_risk == 0:
                 break
 
@@ -295,17 +318,18 @@ def team_search(
         theirs = np.inf
         ready_s = gs
         dist_s = 0.0
-        bear_s = 0.0
+        way_c = 1.0
+        way_s = 0.0
         if has_setup:
             who = start_kicker if s == start else receiver[s]
             ready_s = start_ready if s == start else ready[s]
-            dist_s, bear_s = pose_to(x0, y0, mate_x[who], mate_y[who])
+            dist_s, way_c, way_s = pose_to(x0, y0, mate_x[who], mate_y[who])
             if s != start and not contested[s]:
                 raced = True
                 theirs = opp_time[s]
             if any_lateral:
                 for m in range(n_mates):
-                    mate_dist[m], mate_bearing[m] = pose_to(x0, y0, mate_x[m], mate_y[m])
+                    mate_dist[m], mate_c[m], mate_s[m] = pose_to(x0, y0, mate_x[m], mate_y[m])
         for o in range(n_off):
             ti = ci + off_di[o]
             tj = cj + off_dj[o]
@@ -322,11 +346,12 @@ def team_search(
                 dep = gs
                 stolen = False
                 if has_setup:
-                    done = departure_done(o, x0, y0, ready_s, dist_s, bear_s, off_lateral,
-                                          stance_x1, stance_y1, stance_x2, stance_y2,
-                                          off_heading, off_alpha, mate_x, mate_y, mate_dist,
-                                          mate_bearing, reach, robot_speed, walk_overhead,
-                                          walk_turn, walk_detour, walk_walk)  # fmt: skip
+                    done = departure_done(o, x0, y0, ready_s, dist_s, way_c, way_s,
+                                          off_lateral, stance_x1, stance_y1, stance_x2,
+                                          stance_y2, head_c1, head_s1, head_c2, head_s2, mate_x,
+                                          mate_y, mate_dist, mate_c, mate_s, reach, robot_speed,
+                                          walk_overhead, walk_turn, walk_detour,
+                                          walk_walk)  # fmt: skip
                     dep = done if done > gs else gs
                     stolen = raced and theirs < done - _TIE_EPS
                 elif off_lateral[o]:  # only for edges still open: the stance walk costs time
@@ -351,14 +376,36 @@ def team_search(
                     parent_off[child] = o
                     h = 0.0
                     r_key = r
+                    f_key = kick_t
                     if heuristic == 1:
                         d1 = goal_distance(x1, y1, goal_x, goal_half_y)
                         h = d1 * inv_vmax
                         if d1 > shot_reach:
                             r_key += far_risk
+                        elif has_setup and not contested[child]:
+                            # Its own shot is raced too: with no free shooting cell, a
+                            # steal is still to come from here as from a far cell.
+                            r_key += far_risk
+                        if has_setup:
+                            rd = math.hypot(x1 - mate_x[receiver[child]],
+                                            y1 - mate_y[receiver[child]])  # fmt: skip
+                            floor = setup_floor(walk_overhead, walk_walk, rd, any_lateral)
+                            # No kick from here leaves before its receiver is set up: the
+                            # key max(label, ready + floor) + h still never decreases
+                            # along an edge (the edge leaves no earlier than that).
+                            if ready[child] + floor > f_key:
+                                f_key = ready[child] + floor
+                            # Every kick from here is stolen if an opponent is there before
+                            # the least set-up of any kick is done.
+                            if (
+                                r_key == r
+                                and not contested[child]
+                                and opp_time[child] < ready[child] + floor - _TIE_EPS
+                            ):
+                                r_key += LOSS_RISK
                     if size == cap:
                         size = heap_compact(hr, hf, hc, hs, size, last, closed)
-                    size = heap_push(hr, hf, hc, hs, size, r_key, kick_t + h, counter, child)
+                    size = heap_push(hr, hf, hc, hs, size, r_key, f_key + h, counter, child)
                     last[child] = counter
                     counter += 1
             elif ti >= nx and x_min + cell * (ti + 0.5) > goal_x:
@@ -372,11 +419,12 @@ def team_search(
                 dep = gs
                 stolen = False
                 if has_setup:
-                    done = departure_done(o, x0, y0, ready_s, dist_s, bear_s, off_lateral,
-                                          stance_x1, stance_y1, stance_x2, stance_y2,
-                                          off_heading, off_alpha, mate_x, mate_y, mate_dist,
-                                          mate_bearing, reach, robot_speed, walk_overhead,
-                                          walk_turn, walk_detour, walk_walk)  # fmt: skip
+                    done = departure_done(o, x0, y0, ready_s, dist_s, way_c, way_s,
+                                          off_lateral, stance_x1, stance_y1, stance_x2,
+                                          stance_y2, head_c1, head_s1, head_c2, head_s2, mate_x,
+                                          mate_y, mate_dist, mate_c, mate_s, reach, robot_speed,
+                                          walk_overhead, walk_turn, walk_detour,
+                                          walk_walk)  # fmt: skip
                     dep = done if done > gs else gs
                     stolen = raced and theirs < done - _TIE_EPS
                 elif off_lateral[o]:  # only for edges still open: the stance walk costs time
