@@ -26,6 +26,21 @@ def test_from_behind_it_walks_straight() -> None:
     assert striker_waypoints((-1.0, 0.05), KICK, BALL, []) == (KICK,)
 
 
+def test_from_just_behind_a_near_kick_pose_it_walks_straight() -> None:
+    # The kid-size kick pose (feet centre) stands 0.21 m behind the ball, nearer than
+    # ball_pass_m: a striker already behind it must step in, not back off to the
+    # run-up point first (that cost 3-6 s per kick in physics).
+    near = FieldPose(-0.2, 0.068, 0.0)
+    assert math.dist(near.position, BALL) < DEFAULT_TEAM_PLAY.ball_pass_m
+    assert striker_waypoints((-0.3, 0.0), near, BALL, []) == (near,)
+    assert striker_waypoints((-0.28, -0.05), near, BALL, []) == (near,)
+    # A leg that sweeps past the ball nearer than the pose still goes round it.
+    way = striker_waypoints((-0.16, -0.3), FieldPose(-0.2, 0.068, 0.0), BALL, [])
+    assert len(way) >= 1 and all(
+        segment_distance(a, b, BALL) >= 0.2 - 1e-9 for a, b in _legs((-0.16, -0.3), way)
+    )
+
+
 def test_from_in_front_it_goes_round_the_ball_and_ends_with_a_run_up() -> None:
     way = striker_waypoints((1.0, 0.0), KICK, BALL, [])
     assert way[-1] == KICK

@@ -4,8 +4,9 @@
 (one waypoint 0.45 m beside the ball) to other robots:
 
 1. A striker at least ``behind_ball_m`` behind the ball (along the kick) whose
-   straight line to the kick pose passes the ball by ``ball_pass_m`` and enters
-   no robot's clearance walks straight there.
+   straight line to the kick pose passes the ball by ``ball_pass_m`` (or comes
+   no nearer the ball than the kick pose itself, which may lie nearer than
+   that) and enters no robot's clearance walks straight there.
 2. Otherwise it walks the shortest path, among polygons of ``detour_vertices``
    corners circumscribing discs of ``clearance_m`` round every other robot and
    ``detour_radius_m`` round the ball, to a point ``detour_run_up_m`` behind the
@@ -170,7 +171,14 @@ def striker_waypoints(
     ball = Disc((bx, by), c.detour_radius_m)
     occupied = any(math.dist(d.centre_in_field, goal) < d.radius_m for d in robots)
     behind = (start[0] - bx) * ux + (start[1] - by) * uy <= -c.behind_ball_m
-    passes_ball = segment_distance(start, goal, ball_in_field) >= c.ball_pass_m
+    # The kid-size kick pose (feet centre) stands about 0.21 m behind the ball, nearer
+    # than ball_pass_m: a leg that comes no nearer the ball than the kick pose itself
+    # walks in from behind it without sweeping past the ball. Without this a striker
+    # already standing behind the ball backed off to the run-up point first (3-6 s).
+    pose_to_ball = math.dist(goal, (bx, by))
+    passes_ball = (
+        segment_distance(start, goal, ball_in_field) >= min(c.ball_pass_m, pose_to_ball) - 1e-9
+    )
     if not occupied and behind and passes_ball and _leg_clear(start, goal, robots):
         return (kick_pose,)
     if occupied:
