@@ -61,7 +61,7 @@ def arrival_time(x, y, rx, ry, reach, speed):
 @kernel()
 def cell_time(x, y, mate_x, mate_y, opp_x, opp_y, keeper, goal_half_width, reach, speed):
     """At (x, y): our first receiver's time [s], its index, whether an opponent is first,
-    and the first opponent's time [s] (inf without one).
+    and, when none is, the first opponent's time [s] (inf without opponents).
 
     Every robot walks straight from where it stands at ``speed`` [m/s] and has
     the ball once within ``reach`` [m]; the keeper (index ``keeper`` into the
@@ -83,6 +83,8 @@ def cell_time(x, y, mate_x, mate_y, opp_x, opp_y, keeper, goal_half_width, reach
             t = arrival_time(x, y, opp_x[k], opp_y[k], reach, speed)
         if t < theirs:
             theirs = t
+        if t < best - _TIE_EPS:
+            break  # lost: the first opponent's time is then not needed (nothing races it)
     return best, who, theirs < best - _TIE_EPS, theirs
 
 
