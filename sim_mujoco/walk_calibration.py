@@ -4,7 +4,9 @@ Every trial stages a :class:`~sim_mujoco.world.World` on the default field,
 turf and ball with one robot, ``ours_0``, and runs the match engine's own
 controllers on it (:class:`sim_mujoco.match.walking.HorizonWalk`, the
 kid-size :class:`controllers.KickController`, the shipped kick table and
-:class:`sim_mujoco.match.teamplay.StrikerWay`'s way round the ball). Nothing is
+:class:`sim_mujoco.match.teamplay.StrikerWay`'s way round the ball when the
+engine's default ``MatchConfig.striker_way`` takes it, else the behaviour's own
+detour, as the games do). Nothing is
 moved by hand after staging.
 
 * **Primitives** (:data:`PRIMITIVES`): walk to a pose given in the robot's own
@@ -40,6 +42,7 @@ __all__ = [
     "run_primitive",
     "run_approach",
     "fit_walk_model",
+    "engine_waypoints",
     "FitReport",
     "TRIAL_CSV_HEADER",
 ]
@@ -233,6 +236,23 @@ def run_primitive(name: str) -> TrialResult:
     )
 
 
+def engine_waypoints():
+    """The ``waypoints`` hook the match engine's default :class:`MatchConfig` gives our
+    kicker: :class:`~sim_mujoco.match.teamplay.StrikerWay` (no other robot on the field)
+    when ``striker_way`` is on, else None (``ApproachAndKick``'s own detour).
+
+    The calibration once took StrikerWay while the games took the behaviour's own
+    detour, so it timed a walk the games never walk (from the kick pose 7-20 s against
+    the games' 4-6 s)."""
+    from kickplan.field import DEFAULT_FIELD
+    from sim_mujoco.match.config import MatchConfig
+    from sim_mujoco.match.teamplay import StrikerWay
+
+    if not MatchConfig().striker_way:
+        return None
+    return StrikerWay(WALKER, lambda _name: [], DEFAULT_FIELD)
+
+
 def run_approach(trial: ApproachTrial) -> TrialResult:
     """Approach the ball from ``trial``'s start and kick it along +x; time to the touch."""
     from kickplan_models.kidsize.description import DESCRIPTION
@@ -242,7 +262,6 @@ def run_approach(trial: ApproachTrial) -> TrialResult:
     from controllers.kick import KickController
     from kickplan.field import DEFAULT_FIELD
     from kickplan.walkmodel import approach_turn
-    from sim_mujoco.match.teamplay import StrikerWay
     from sim_mujoco.match.walking import HorizonWalk
 
     rx, ry = trial.robot_in_field
@@ -255,8 +274,7 @@ def run_approach(trial: ApproachTrial) -> TrialResult:
         timeouts=ApproachTimeouts(approach=TRIAL_CAP_S),
         field=DEFAULT_FIELD,
         detour_clearance=DESCRIPTION.detour_clearance,
-        # The engine's way round the ball; no other robot stands on the field.
-        waypoints=StrikerWay(WALKER, lambda _name: [], DEFAULT_FIELD),
+        waypoints=engine_waypoints(),
     )
     p = world.ball_state().position
     ball = (float(p[0]), float(p[1]))

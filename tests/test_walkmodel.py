@@ -300,3 +300,26 @@ def test_a_speed_bound_gives_a_speed_where_the_times_do_not_grow() -> None:
     d, turn, t = [1.0, 2.0, 3.0, 4.0], [0.0] * 4, [9.0, 5.0, 1.0, 0.5]
     fit = fit_walk_model(d, turn, t, max_speed_m_s=0.2)
     assert fit.speed_m_s == pytest.approx(0.2)
+
+
+def test_the_calibration_walks_the_engine_default_way_round_the_ball(monkeypatch) -> None:
+    # The calibration must time the approach the games play: the default MatchConfig's
+    # way round the ball (the behaviour's own detour unless striker_way is on).
+    from sim_mujoco import walk_calibration
+    from sim_mujoco.match import config
+    from sim_mujoco.match.teamplay import StrikerWay
+
+    assert config.MatchConfig().striker_way is False
+    assert walk_calibration.engine_waypoints() is None
+    monkeypatch.setattr(config.MatchConfig, "__init__", _with_striker_way(config.MatchConfig))
+    assert isinstance(walk_calibration.engine_waypoints(), StrikerWay)
+
+
+def _with_striker_way(cls):
+    original = cls.__init__
+
+    def init(self, *args, **kwargs):
+        kwargs.setdefault("striker_way", True)
+        original(self, *args, **kwargs)
+
+    return init
