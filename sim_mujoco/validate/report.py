@@ -570,10 +570,12 @@ def write_report(root: Path, results: dict[str, Any]) -> Path:
 
 def _walk_text(config: dict[str, Any]) -> str:
     """The walk model a run planned with, in words."""
+    from kickplan.walkmodel import walk_model_from_dict
+
     params = config["params"]
     wm = params.get("walk_model")
-    straight = ("overhead_s", "turn_s_per_rad", "detour_s", "walk_s")
-    if not wm or all(wm.get(k, 0) == 0 for k in straight):
+    model = walk_model_from_dict({k: v for k, v in wm.items() if k != "source"}) if wm else None
+    if model is None or model.is_straight_line:
         return f"straight line, |kicker - ball| / {params['robot_speed']} m/s"
     return (
         f"{wm['overhead_s']:.2f} s + |kicker - ball| / {wm['speed_m_s']:.3f} m/s + "
