@@ -128,6 +128,16 @@ class KickConfig:
             so the support hip's yaw adds to the toe's speed.
         follow_yaw: pelvis turn at the end of the follow-through [rad].
         ankle_feedback: support-ankle gain on the trunk's roll and pitch error [rad/rad].
+        kicking_knee_min: the least bend [rad] the kick's IK may give the kicking knee
+            (0 is the knee's own limit, the leg straight). A leg at that limit is a
+            singular IK state: the solver cannot tell which way to bend the knee
+            again and may draw the foot back for the wind-up by the hip alone, the
+            leg straight; the strike planned from there swings the straight leg slowly
+            (0.9 s instead of 0.3 s) and throws the CoM over the support toe. The
+            shift straightens the kicking knee when the feet stand wider than the
+            calibration's stance (the walk leaves them 15-16 cm apart, the staged
+            kick 12 cm); the staged kick never bends it less than 0.36 rad, so the
+            bound leaves that motion as it was.
     """
 
     control_dt: float = 0.01
@@ -171,6 +181,7 @@ class KickConfig:
     yaw_slope: float = 2.5
     follow_yaw: float = 0.0
     ankle_feedback: float = 0.0
+    kicking_knee_min: float = 0.3
 
     def __post_init__(self) -> None:
         for name in (
@@ -186,6 +197,8 @@ class KickConfig:
                 raise ValueError(f"{name} must be positive, got {getattr(self, name)}")
         if not 0.0 < self.speed_fraction <= 1.0:
             raise ValueError(f"speed_fraction must lie in (0, 1], got {self.speed_fraction}")
+        if not (math.isfinite(self.kicking_knee_min) and self.kicking_knee_min >= 0.0):
+            raise ValueError(f"kicking_knee_min must be >= 0 rad, got {self.kicking_knee_min}")
 
     def strike_time(self, strength: float) -> float:
         """Shortest strike phase [s] at ``strength``: weaker kicks swing slower."""
@@ -277,6 +290,11 @@ class KickController(KickControllerBase[KickConfig]):
         self._no_load = np.array([d.no_load_speed[n] for n in d.joint_names])
         self.robot = load_robot(d)
         self._planner_robot = load_robot(d)
+        # The URDF's knee ranges [rad]: each kick bounds its kicking knee from these.
+        self._knee_range = {
+            side: tuple(self.robot.get_joint_limits(d.joint(side, "knee"))) for side in KICK_SIDES
+        }
+        self._knee_floor = 0.0
         self.plan: StrikePlan | None = None
 
     # ------------------------------------------------------------------ interface
@@ -293,6 +311,8 @@ class KickController(KickControllerBase[KickConfig]):
         self._start(side, strength)
         measured_model(self.robot, observation, self.description)
         d = self.description
+        knee = float(observation.joint_positions[self._index[d.joint(side, "knee")]])
+        self._bound_knees(knee)
         support = d.left_foot_frame if side == "right" else d.right_foot_frame
         kick = d.right_foot_frame if side == "right" else d.left_foot_frame
         self._support_frame, self._kick_frame = support, kick
@@ -382,6 +402,18 @@ class KickController(KickControllerBase[KickConfig]):
         if self.plan is None:
             return shortest
         return max(shortest, float(self.plan.times[-1]))
+
+    def _bound_knees(self, measured_rad: float) -> None:
+        """Give both IK models the kicking knee's floor (``kicking_knee_min``, or the
+        measured bend ``measured_rad`` [rad] where that is less: the IK must start
+        inside its bounds) and the support knee its own range."""
+        d = self.description
+        lower, upper = self._knee_range[self.side]
+        self._knee_floor = min(max(lower, self.config.kicking_knee_min), max(lower, measured_rad))
+        support = "left" if self.side == "right" else "right"
+        for model in (self.robot, self._planner_robot):
+            model.set_joint_limits(d.joint(self.side, "knee"), self._knee_floor, upper)
+            model.set_joint_limits(d.joint(support, "knee"), *self._knee_range[support])
 
     def _balance(self, observation: Observation) -> np.ndarray:
         """Support-ankle offsets that turn the trunk back to its planned roll and pitch."""
@@ -513,6 +545,9 @@ class KickController(KickControllerBase[KickConfig]):
         # Restart IK from where the leg really is, so the targets do not jump.
         fbase = self.robot.get_T_world_fbase()
         set_joints(self.robot, observation.joint_positions, self.description)
+        knee = observation.joint_positions[self._index[self.description.joint(self.side, "knee")]]
+        if knee < self._knee_floor:  # the IK must start inside its bounds
+            self._bound_knees(float(knee))
         self.robot.set_T_world_fbase(fbase)
         self.robot.update_kinematics()
         self.robot.set_T_world_frame(self._support_frame, self._support_pose.matrix())

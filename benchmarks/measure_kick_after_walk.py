@@ -1,0 +1,254 @@
+"""Issue 14: falls of the strong kick right after the game's approach, measured in MuJoCo.
+
+Each trial stages the default field, turf and ball with one kid-size robot,
+``ours_0``, near the ball and runs the match engine's kicker on it, as
+``sim_mujoco.walk_calibration.run_approach`` does: a
+:class:`sim_mujoco.match.walking.HorizonWalk`, the kid-size
+:class:`controllers.KickController`, the shipped strong table and
+:class:`sim_mujoco.match.teamplay.StrikerWay`'s way to the kick pose, driven by
+:class:`controllers.ApproachAndKick` with its default :class:`ZoneStop` hand-over.
+The kick's length is ``--length`` clamped to the table as the engine clamps it
+(4 m: the table's longest, near full strength). The run goes on through the
+kick, then ``--after`` seconds more with the robot holding its last targets (as
+the engine's kicker does), then the ball rolls to rest. Nothing is moved by
+hand after staging.
+
+Starts (:data:`STARTS`, the robot's feet centre from the ball [m] and its heading
+[rad], in the field frame) × kick directions (:data:`DIRECTIONS_DEG`, off +x):
+the first start is the attack layouts' first kicker, 0.3 m straight behind the
+ball facing +x. Per trial: the kicking foot, strength, how the approach handed
+over and the stance then (the kicking foot frame in the support foot's, from
+MuJoCo's soles: x, y [m], yaw [deg]), the kicking knee where the wind-up left
+the kick's IK and the planned strike's length [s], the foot's contact time, a
+fall (trunk tilt past 0.8 rad, the behaviours' :class:`FallDetector`) with its
+time from the contact, the kick phase and the side the robot lies on, and the
+ball's rest distance and direction.
+
+``--knee-min`` runs the whole set once per value of
+``KickConfig.kicking_knee_min`` (before/after in one run: 0 is the kick before
+the bound, the IK free to straighten the knee to its joint limit).
+
+    python benchmarks/measure_kick_after_walk.py
+    python benchmarks/measure_kick_after_walk.py --knee-min 0,0.3 --json
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import sys
+import time
+
+import numpy as np
+
+ROBOT = "ours_0"
+BALL_IN_FIELD = (-2.0, 0.0)
+#: name -> (dx, dy [m] of the feet centre from the ball, heading [rad]), field frame.
+STARTS: dict[str, tuple[float, float, float]] = {
+    # The attack layouts' first kicker: straight behind the ball, facing +x.
+    "behind_0.3m": (-0.3, 0.0, 0.0),
+    # A kicker a step further back, and one beside the line, turned towards the ball.
+    "behind_0.5m": (-0.5, 0.0, 0.0),
+    "offset_0.3m_20deg": (-0.3, -0.12, math.radians(20.0)),
+}
+#: Kick directions [deg] off +x (the start heading): 0-45 degrees either way.
+DIRECTIONS_DEG = (0.0, 15.0, 30.0, 45.0, -15.0, -30.0, -45.0)
+#: Trunk tilt [rad] past which the robot has fallen (controllers.FallDetector's).
+FALL_TILT = 0.8
+
+
+def _observe(world):
+    from kickplan_models.kidsize.description import DESCRIPTION
+
+    from controllers import Observation
+
+    return Observation.from_free_joint_state(
+        world.time, world.robot_qpos(ROBOT), world.robot_qvel(ROBOT), DESCRIPTION
+    )
+
+
+def _sole(world, side: str):
+    """The ``side`` foot frame's pose on the field, from MuJoCo's sole site."""
+    from kickplan_models.kidsize import constants as robot
+
+    from controllers import Pose2D
+    from sim_mujoco import names
+
+    site = robot.RIGHT_SOLE_SITE if side == "right" else robot.LEFT_SOLE_SITE
+    sid = world.model.site(names.robot_prefix(ROBOT) + site).id
+    p = world.data.site_xpos[sid]
+    R = world.data.site_xmat[sid].reshape(3, 3)
+    return Pose2D(float(p[0]), float(p[1]), math.atan2(R[1, 0], R[0, 0]))
+
+
+def trial(
+    start: tuple[float, float, float],
+    direction_rad: float,
+    length: float,
+    knee_min: float | None,
+    after_s: float,
+) -> dict:
+    """One approach and strong kick from ``start`` along ``direction_rad``; the figures
+    of the module docstring."""
+    from kickplan_models.kidsize.description import DESCRIPTION
+
+    from controllers import GameObservation, KickConfig, KickTable, Status
+    from controllers.behaviours import ApproachAndKick, ApproachTimeouts
+    from controllers.kick import KickController
+    from controllers.measured_feet import FeetPoses
+    from kickplan.field import DEFAULT_FIELD
+    from kickplan.scenario import Scenario
+    from sim_mujoco.match.teamplay import StrikerWay
+    from sim_mujoco.match.walking import HorizonWalk
+    from sim_mujoco.scene import SceneConfig
+    from sim_mujoco.world import World
+
+    bx, by = BALL_IN_FIELD
+    dx, dy, heading = start
+    scenario = Scenario(
+        ball=BALL_IN_FIELD,
+        teammates=((bx + dx, by + dy),),
+        opponents=(),
+        teammate_headings=(heading,),
+    )
+    world = World.from_scenario(scenario, SceneConfig())
+    config = KickConfig() if knee_min is None else KickConfig(kicking_knee_min=knee_min)
+    table = KickTable.load()
+    kicker = ApproachAndKick(
+        walk=HorizonWalk(robot=DESCRIPTION),
+        kick=KickController(config, robot=DESCRIPTION),
+        table=table,
+        timeouts=ApproachTimeouts(approach=40.0),
+        field=DEFAULT_FIELD,
+        detour_clearance=DESCRIPTION.detour_clearance,
+        waypoints=StrikerWay(ROBOT, lambda _name: [], DEFAULT_FIELD),
+    )
+    # The engine's clamp: a length the table does not reach is kicked at its longest.
+    used = min(max(length, table.shortest), table.longest)
+    kicker.reset(_observe(world), BALL_IN_FIELD, direction_rad, length=used)
+    substeps = max(1, round(kicker.control_dt / world.timestep))
+    t_kick = t_contact = t_fall = t_end = None
+    stance = None
+    fall_phase = lying = None
+    n_touch = 0
+    while world.time < 60.0 and (t_end is None or world.time < t_end):
+        obs = _observe(world)
+        p = world.ball_state().position
+        world.set_targets(ROBOT, kicker.step(GameObservation(obs, (float(p[0]), float(p[1])))))
+        world.step(substeps)
+        if t_kick is None and kicker.phase == "kick":
+            t_kick = world.time
+            soles = FeetPoses(left=_sole(world, "left"), right=_sole(world, "right"))
+            rel = soles.kicking_in_support(kicker.side)
+            stance = [round(rel.x, 3), round(rel.y, 3), round(math.degrees(rel.yaw), 1)]
+        new = world.touches[n_touch:]
+        n_touch = len(world.touches)
+        if t_contact is None and t_kick is not None and new:
+            t_contact = new[0].first_time
+        if t_fall is None and (world.robot_state(ROBOT).tilt > FALL_TILT or world.is_fallen(ROBOT)):
+            t_fall = world.time
+            fall_phase = kicker.kick.phase if kicker.phase == "kick" else kicker.phase
+            # Trunk pitch positive: leaning forward (controllers.Observation).
+            lying = "front" if _observe(world).trunk_roll_pitch[1] > 0 else "back"
+        if t_end is None and kicker.status is not Status.RUNNING:
+            t_end = world.time + after_s
+    roll_end = world.time + 10.0
+    while world.time < roll_end and math.hypot(*world.ball_state().velocity[:2]) > 0.01:
+        world.run(0.1)
+    moved = np.array(world.ball_state().position[:2]) - np.array(BALL_IN_FIELD)
+    plan = kicker.kick.plan
+    knee = DESCRIPTION.joint_names.index(DESCRIPTION.joint(kicker.side, "knee"))
+
+    def rounded(t: float | None) -> float | None:
+        return None if t is None else round(t, 3)
+
+    return {
+        "side": kicker.side,
+        "strength": round(kicker.strength, 3),
+        "handover": kicker.handover,
+        "stance_at_handover": stance,
+        "windup_knee_rad": None if plan is None else round(float(plan.q[0][knee]), 3),
+        "strike_plan_s": None if plan is None else round(float(plan.times[-1]), 3),
+        "kick_s": rounded(t_kick),
+        "contact_s": rounded(t_contact),
+        "fell": t_fall is not None,
+        "fall_after_contact_s": (
+            None if t_fall is None or t_contact is None else round(t_fall - t_contact, 3)
+        ),
+        "fall_before_contact": t_fall is not None and (t_contact is None or t_fall < t_contact),
+        "fall_phase": fall_phase,
+        "lying": lying,
+        "status": kicker.status.value,
+        "distance_m": round(float(np.linalg.norm(moved)), 3),
+        "ball_direction_deg": round(math.degrees(math.atan2(moved[1], moved[0])), 1),
+    }
+
+
+def measure(length: float, knee_min: float | None, after_s: float, verbose: bool) -> dict:
+    """Every start × direction with ``KickConfig.kicking_knee_min = knee_min`` (None: the
+    default); the trials and their summary."""
+    from controllers import KickConfig
+
+    runs = []
+    for name, start in STARTS.items():
+        for deg in DIRECTIONS_DEG:
+            r = {"start": name, "kick_direction_deg": deg}
+            r.update(trial(start, math.radians(deg), length, knee_min, after_s))
+            runs.append(r)
+            if verbose:
+                print(json.dumps(r), flush=True)
+    touched = [r for r in runs if r["contact_s"] is not None and not r["fell"]]
+    d = np.array([r["distance_m"] for r in touched])
+    return {
+        "kicking_knee_min": (KickConfig().kicking_knee_min if knee_min is None else knee_min),
+        "trials": len(runs),
+        "falls": sum(r["fell"] for r in runs),
+        "falls_before_contact": sum(r["fall_before_contact"] for r in runs),
+        "falls_after_contact": sum(r["fell"] and not r["fall_before_contact"] for r in runs),
+        "falls_on_front": sum(r["lying"] == "front" for r in runs),
+        "no_contact": sum(r["contact_s"] is None for r in runs),
+        "windup_knee_min_rad": min(
+            (r["windup_knee_rad"] for r in runs if r["windup_knee_rad"] is not None), default=None
+        ),
+        "strike_plan_s_max": max(
+            (r["strike_plan_s"] for r in runs if r["strike_plan_s"] is not None), default=None
+        ),
+        "distance_m_mean_standing": round(float(d.mean()), 3) if d.size else None,
+        "distance_m_min_standing": round(float(d.min()), 3) if d.size else None,
+        "runs": runs,
+    }
+
+
+def main() -> None:
+    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    p.add_argument("--length", type=float, default=4.0, help="kick length [m] (default 4.0)")
+    p.add_argument(
+        "--knee-min",
+        default=None,
+        help="comma-separated KickConfig.kicking_knee_min values [rad] to run the set with "
+        "(default None: the config's own)",
+    )
+    p.add_argument(
+        "--after", type=float, default=2.0, help="seconds run after the kick ends (default 2.0)"
+    )
+    p.add_argument("--json", action="store_true", help="print one JSON object at the end")
+    args = p.parse_args()
+    values = [None] if args.knee_min is None else [float(v) for v in args.knee_min.split(",")]
+    t0 = time.perf_counter()
+    out = {
+        "length_m": args.length,
+        "sets": [measure(args.length, v, args.after, not args.json) for v in values],
+    }
+    out["wall_s"] = round(time.perf_counter() - t0, 1)
+    if args.json:
+        json.dump(out, sys.stdout)
+        print()
+    else:
+        for s in out["sets"]:
+            print(json.dumps({k: v for k, v in s.items() if k != "runs"}))
+        print(f"wall {out['wall_s']} s")
+
+
+if __name__ == "__main__":
+    main()
