@@ -9,20 +9,22 @@ Each trial stages the default field, turf and ball with one kid-size robot,
 :class:`controllers.ApproachAndKick` with its default :class:`ZoneStop` hand-over.
 The kick's length is ``--length`` clamped to the table as the engine clamps it
 (4 m: the table's longest, near full strength). The run goes on through the
-kick, then ``--after`` seconds more with the robot holding its last targets (as
-the engine's kicker does), then the ball rolls to rest. Nothing is moved by
+kick, then ``--after`` seconds more with the robot holding the behaviour's last
+targets, then the ball rolls to rest. Nothing is moved by
 hand after staging.
 
 Starts (:data:`STARTS`, the robot's feet centre from the ball [m] and its heading
 [rad], in the field frame) × kick directions (:data:`DIRECTIONS_DEG`, off +x):
 the first start is the attack layouts' first kicker, 0.3 m straight behind the
 ball facing +x. Per trial: the kicking foot, strength, how the approach handed
-over and the stance then (the kicking foot frame in the support foot's, from
-MuJoCo's soles: x, y [m], yaw [deg]), the kicking knee where the wind-up left
+over and the stance then (the kicking sole in the support sole's frame, from
+MuJoCo's sole sites: x, y [m], yaw [deg]), the kicking knee where the wind-up left
 the kick's IK and the planned strike's length [s], the foot's contact time, a
 fall (trunk tilt past 0.8 rad, the behaviours' :class:`FallDetector`) with its
 time from the contact, the kick phase and the side the robot lies on, and the
-ball's rest distance and direction.
+ball's rest distance and direction; also the least kicking-knee angle the kick's IK
+planned in the shift and the wind-up (``knee_straightened``: trials where it reached
+the knee's joint limit, the leg straight).
 
 ``--knee-min`` runs the whole set once per value of
 ``KickConfig.kicking_knee_min`` (before/after in one run: 0 is the kick before
@@ -69,7 +71,7 @@ def _observe(world):
 
 
 def _sole(world, side: str):
-    """The ``side`` foot frame's pose on the field, from MuJoCo's sole site."""
+    """The ``side`` sole's centre and heading on the field, from MuJoCo's sole site."""
     from kickplan_models.kidsize import constants as robot
 
     from controllers import Pose2D
@@ -97,6 +99,7 @@ def trial(
     from controllers.behaviours import ApproachAndKick, ApproachTimeouts
     from controllers.kick import KickController
     from controllers.measured_feet import FeetPoses
+    from controllers.placo_model import joint_vector
     from kickplan.field import DEFAULT_FIELD
     from kickplan.scenario import Scenario
     from sim_mujoco.match.teamplay import StrikerWay
@@ -132,6 +135,7 @@ def trial(
     stance = None
     fall_phase = lying = None
     n_touch = 0
+    knee_ik = math.inf
     while world.time < 60.0 and (t_end is None or world.time < t_end):
         obs = _observe(world)
         p = world.ball_state().position
@@ -142,6 +146,9 @@ def trial(
             soles = FeetPoses(left=_sole(world, "left"), right=_sole(world, "right"))
             rel = soles.kicking_in_support(kicker.side)
             stance = [round(rel.x, 3), round(rel.y, 3), round(math.degrees(rel.yaw), 1)]
+        if kicker.phase == "kick" and kicker.kick.phase in ("shift", "windup"):
+            i = DESCRIPTION.joint_names.index(DESCRIPTION.joint(kicker.side, "knee"))
+            knee_ik = min(knee_ik, float(joint_vector(kicker.kick.robot, DESCRIPTION)[i]))
         new = world.touches[n_touch:]
         n_touch = len(world.touches)
         if t_contact is None and t_kick is not None and new:
@@ -168,6 +175,7 @@ def trial(
         "strength": round(kicker.strength, 3),
         "handover": kicker.handover,
         "stance_at_handover": stance,
+        "shift_windup_knee_min_rad": None if knee_ik == math.inf else round(knee_ik, 3),
         "windup_knee_rad": None if plan is None else round(float(plan.q[0][knee]), 3),
         "strike_plan_s": None if plan is None else round(float(plan.times[-1]), 3),
         "kick_s": rounded(t_kick),
@@ -208,6 +216,18 @@ def measure(length: float, knee_min: float | None, after_s: float, verbose: bool
         "falls_after_contact": sum(r["fell"] and not r["fall_before_contact"] for r in runs),
         "falls_on_front": sum(r["lying"] == "front" for r in runs),
         "no_contact": sum(r["contact_s"] is None for r in runs),
+        "shift_windup_knee_min_rad": min(
+            (
+                r["shift_windup_knee_min_rad"]
+                for r in runs
+                if r["shift_windup_knee_min_rad"] is not None
+            ),
+            default=None,
+        ),
+        "knee_straightened": sum(
+            r["shift_windup_knee_min_rad"] is not None and r["shift_windup_knee_min_rad"] < 0.01
+            for r in runs
+        ),
         "windup_knee_min_rad": min(
             (r["windup_knee_rad"] for r in runs if r["windup_knee_rad"] is not None), default=None
         ),
