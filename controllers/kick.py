@@ -132,12 +132,14 @@ class KickConfig:
             (0 is the knee's own limit, the leg straight). A leg at that limit is a
             singular IK state: the solver cannot tell which way to bend the knee
             again and may draw the foot back for the wind-up by the hip alone, the
-            leg straight; the strike planned from there swings the straight leg slowly
-            (0.9 s instead of 0.3 s) and throws the CoM over the support toe. The
-            shift straightens the kicking knee when the feet stand wider than the
-            calibration's stance (the walk leaves them 15-16 cm apart, the staged
-            kick 12 cm); the staged kick never bends it less than 0.36 rad, so the
-            bound leaves that motion as it was.
+            leg straight; the strike planned from there swings the straight leg for
+            0.8-1.3 s instead of 0.3 s and the robot falls over the ball onto its
+            front (7 of 21 game-like kicks, benchmarks/measure_kick_after_walk.py).
+            The shift straightens the kicking knee when the feet stand wider than the
+            calibration's stance (the game's walk hands over at 14-16 cm, the staged
+            kick stands at 12 cm); the staged kick never bends it less than 0.36 rad
+            before the strike, so its strike is as it was (the bound acts in its
+            recovery only).
     """
 
     control_dt: float = 0.01
