@@ -255,11 +255,13 @@ def test_a_short_real_calibration_writes_a_usable_model(tmp_path: Path, capsys) 
     assert main(["calibrate", "walk", "--trials", "4", "--seed", "1", "--out", str(out)]) == 0
     doc = json.loads((out / "walk_model.json").read_text())
     assert doc["fit"]["approaches"] + doc["fit"]["not_fitted"] == 4
-    # Four approaches of seed 1 cannot resolve a speed alone: the straight walk bounds it.
-    assert doc["fit"]["speed_bounded_by_straight_walk"] is True
-    assert doc["planner"]["speed_m_s"] == pytest.approx(
-        doc["primitives"]["straight"]["speed_m_s"], rel=1e-3
-    )
+    # Where four approaches cannot resolve a speed alone, the straight walk bounds it
+    # (seed 1 did so while the approaches walked the wrong way round the ball).
+    straight = doc["primitives"]["straight"]["speed_m_s"]
+    if doc["fit"]["speed_bounded_by_straight_walk"]:
+        assert doc["planner"]["speed_m_s"] == pytest.approx(straight, rel=1e-3)
+    assert 0 < doc["planner"]["speed_m_s"]
+    assert doc["fit"]["r2"] > 0.5  # distance and turn explain the approaches
     assert all(p["reached"] for p in doc["primitives"].values())
     model = load_walk_model(out / "walk_model.json")
     assert model.speed_m_s > 0
