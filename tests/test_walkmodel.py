@@ -255,11 +255,13 @@ def test_a_short_real_calibration_writes_a_usable_model(tmp_path: Path, capsys) 
     assert main(["calibrate", "walk", "--trials", "4", "--seed", "1", "--out", str(out)]) == 0
     doc = json.loads((out / "walk_model.json").read_text())
     assert doc["fit"]["approaches"] + doc["fit"]["not_fitted"] == 4
-    # Four approaches of seed 1 cannot resolve a speed alone: the straight walk bounds it.
-    assert doc["fit"]["speed_bounded_by_straight_walk"] is True
-    assert doc["planner"]["speed_m_s"] == pytest.approx(
-        doc["primitives"]["straight"]["speed_m_s"], rel=1e-3
-    )
+    # Where four approaches cannot resolve a speed alone, the straight walk bounds it
+    # (seed 1 did so while the approaches walked the wrong way round the ball).
+    straight = doc["primitives"]["straight"]["speed_m_s"]
+    if doc["fit"]["speed_bounded_by_straight_walk"]:
+        assert doc["planner"]["speed_m_s"] == pytest.approx(straight, rel=1e-3)
+    assert 0 < doc["planner"]["speed_m_s"]
+    assert doc["fit"]["r2"] > 0.5  # distance and turn explain the approaches
     assert all(p["reached"] for p in doc["primitives"].values())
     model = load_walk_model(out / "walk_model.json")
     assert model.speed_m_s > 0
@@ -291,3 +293,26 @@ def test_a_speed_bound_gives_a_speed_where_the_times_do_not_grow() -> None:
     d, turn, t = [1.0, 2.0, 3.0, 4.0], [0.0] * 4, [9.0, 5.0, 1.0, 0.5]
     fit = fit_walk_model(d, turn, t, max_speed_m_s=0.2)
     assert fit.speed_m_s == pytest.approx(0.2)
+
+
+def test_the_calibration_walks_the_engine_default_way_round_the_ball(monkeypatch) -> None:
+    # The calibration must time the approach the games play: the default MatchConfig's
+    # way round the ball (the behaviour's own detour unless striker_way is on).
+    from sim_mujoco import walk_calibration
+    from sim_mujoco.match import config
+    from sim_mujoco.match.teamplay import StrikerWay
+
+    assert config.MatchConfig().striker_way is False
+    assert walk_calibration.engine_waypoints() is None
+    monkeypatch.setattr(config.MatchConfig, "__init__", _with_striker_way(config.MatchConfig))
+    assert isinstance(walk_calibration.engine_waypoints(), StrikerWay)
+
+
+def _with_striker_way(cls):
+    original = cls.__init__
+
+    def init(self, *args, **kwargs):
+        kwargs.setdefault("striker_way", True)
+        original(self, *args, **kwargs)
+
+    return init
