@@ -260,7 +260,7 @@ def test_a_short_real_calibration_writes_a_usable_model(tmp_path: Path, capsys) 
     straight = doc["primitives"]["straight"]["speed_m_s"]
     if doc["fit"]["speed_bounded_by_straight_walk"]:
         assert doc["planner"]["speed_m_s"] == pytest.approx(straight, rel=1e-3)
-    assert 0 < doc["planner"]["speed_m_s"]
+    assert doc["planner"]["speed_m_s"] > 0
     assert doc["fit"]["r2"] > 0.5  # distance and turn explain the approaches
     assert all(p["reached"] for p in doc["primitives"].values())
     model = load_walk_model(out / "walk_model.json")
