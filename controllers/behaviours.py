@@ -436,7 +436,17 @@ class ApproachAndKick(_WalkingBehaviour):
     The kick pose puts the kicking foot ``KickConfig.ball_ahead`` behind the
     ball, the robot heading along the kick direction corrected by the kick's
     measured mean direction error. A robot on the wrong side of the ball goes
-    round it through a waypoint beside the ball first. Phases: ``approach``,
+    round it through a waypoint beside the ball first (``detour_clearance`` [m]
+    to the side, 0.2 m behind the ball, facing the kick). It does not stop there:
+    once its feet centre is within ``detour_pass_m`` [m] of the waypoint and its
+    heading within ``detour_pass_rad`` [rad] of the kick's, the walk is handed
+    the kick pose while it walks (it replans towards it), so the robot turns on
+    the way and arrives behind the ball already facing the kick; the only stop
+    is at the kick pose or in the kick zone. A stop and a restart at the
+    waypoint cost the calibration's approaches that turn more than 90° about
+    2.4 s (controllers/README.md, "Behaviours"); the heading bound keeps the
+    robot from turning beside the ball on its last leg. ``detour_pass_m=None``
+    stops at the waypoint as before. Phases: ``approach``,
     ``kick``, then ``done``; :attr:`status` as the module says.
 
     The approach walks to the kick pose but hands over to the kick as soon as
@@ -469,9 +479,19 @@ class ApproachAndKick(_WalkingBehaviour):
         kick_type: str = "strong",
         zone_stop: ZoneStop | None = None,
         feet: Callable[[Observation], FeetPoses] | None = None,
+        detour_pass_m: float | None = 0.15,
+        detour_pass_rad: float = 0.6,
     ) -> None:
         super().__init__(walk, fall, field)
+        if detour_pass_m is not None and not (math.isfinite(detour_pass_m) and detour_pass_m > 0):
+            raise ValueError(
+                f"detour_pass_m must be a finite number > 0 or None, got {detour_pass_m!r}"
+            )
+        if not (math.isfinite(detour_pass_rad) and 0.0 <= detour_pass_rad <= math.pi):
+            raise ValueError(f"detour_pass_rad must lie in [0, pi], got {detour_pass_rad!r}")
         self.waypoints = waypoints
+        self.detour_pass_m = detour_pass_m
+        self.detour_pass_rad = detour_pass_rad
         self.kind = kick_type_named(kick_type)
         if kick is None:
             # Each kind's config is its own controller's (kick_types.KICK_TYPES).
@@ -498,6 +518,7 @@ class ApproachAndKick(_WalkingBehaviour):
         self._ball = (0.0, 0.0)
         self._still: tuple[Pose2D, float] | None = None
         self._stopping = False
+        self._detour: Pose2D | None = None  # the detour waypoint the walk is heading for
 
     def reset(
         self,
@@ -538,6 +559,7 @@ class ApproachAndKick(_WalkingBehaviour):
         self._phase_t0 = observation.time
         self._still = None
         self._stopping = False
+        self._detour = None
 
     @property
     def aim_rad(self) -> float:
@@ -595,6 +617,7 @@ class ApproachAndKick(_WalkingBehaviour):
 
     def _approach_target(self, pose: Pose2D) -> Pose2D:
         goal = self.kick_pose()
+        self._detour = None
         if self.waypoints is not None:
             chosen = self.waypoints(pose, goal, self._ball)
             if chosen is not None:
@@ -608,7 +631,20 @@ class ApproachAndKick(_WalkingBehaviour):
         lateral = -(pose.x - bx) * uy + (pose.y - by) * ux
         s = 1.0 if lateral >= 0 else -1.0
         c = self.detour_clearance
-        return Pose2D(bx - 0.2 * ux - s * c * uy, by - 0.2 * uy + s * c * ux, self._aim)
+        self._detour = Pose2D(bx - 0.2 * ux - s * c * uy, by - 0.2 * uy + s * c * ux, self._aim)
+        return self._detour
+
+    def _passing_detour(self, pose: Pose2D) -> bool:
+        """Whether the walk, heading for the detour waypoint, has come within
+        ``detour_pass_m`` of it: it is then handed the kick pose while it walks."""
+        way = self._detour
+        return (
+            way is not None
+            and self.detour_pass_m is not None
+            and self._sent == way
+            and pose.distance(way) <= self.detour_pass_m
+            and pose.heading_error(way) <= self.detour_pass_rad
+        )
 
     def _start_kick(self, observation: Observation, how: str) -> None:
         self.kick.reset(observation, self.side, self.strength)
@@ -633,6 +669,11 @@ class ApproachAndKick(_WalkingBehaviour):
             pose = self.walk.measured_pose()
             if not self.walk.walking and not self._stopping:
                 self._send(self._approach_target(pose), position_slack=0.01, heading_slack=0.02)
+            elif not self._stopping and self._passing_detour(pose):
+                # Walk on to the kick pose without stopping at the waypoint (a stop and a
+                # restart there cost seconds; the walk replans towards the new target).
+                self._detour = None
+                self._send(self.kick_pose(), position_slack=0.01, heading_slack=0.02)
             q = self.walk.step(observation)
             if self.fall.fallen(observation):
                 return self._finish(Status.FELL, q)

@@ -1,0 +1,170 @@
+"""ApproachAndKick's way round the ball: the detour waypoint is passed without a stop."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from controllers import ApproachAndKick, GameObservation, Observation, Pose2D, Status
+from controllers.behaviours import ZoneStop
+
+BALL = (1.0, 0.0)
+
+
+def _obs(t: float) -> Observation:
+    return Observation(
+        t, np.zeros(20), np.zeros(20), np.array([0, 0, 0.34]), np.array((1.0, 0, 0, 0)), np.zeros(3)
+    )
+
+
+class GlidingWalk:
+    """Moves the feet centre straight at its target, ``step_m`` [m] and ``turn_rad`` [rad]
+    per tick, and stops there. A target set while it walks takes effect at once, without a
+    stop, as the engine's HorizonWalk replans towards a new target."""
+
+    def __init__(self, pose: Pose2D, step_m: float = 0.01, turn_rad: float = 0.05) -> None:
+        self.pose = pose
+        self.step_m = step_m
+        self.turn_rad = turn_rad
+        self.target: Pose2D | None = None
+        #: (target, whether the walk was walking when it was given, the pose then)
+        self.sent: list[tuple[Pose2D, bool, Pose2D]] = []
+        self.path = [pose]
+
+    def reset(self, observation) -> None:
+        self.target = None
+
+    def set_target(self, target: Pose2D | None) -> None:
+        self.sent.append((target, self.walking, self.pose))  # type: ignore[arg-type]
+        self.target = target
+
+    @property
+    def walking(self) -> bool:
+        t = self.target
+        return t is not None and (self.pose.distance(t) > 1e-9 or self.pose.heading_error(t) > 1e-9)
+
+    def measured_pose(self) -> Pose2D:
+        return self.pose
+
+    def arrived(self) -> bool:
+        return self.target is not None and not self.walking
+
+    def step(self, observation) -> np.ndarray:
+        t = self.target
+        if t is not None and self.walking:
+            d = self.pose.distance(t)
+            f = 1.0 if d <= self.step_m else self.step_m / d
+            yaw_error = math.remainder(t.yaw - self.pose.yaw, math.tau)
+            turn = max(-self.turn_rad, min(self.turn_rad, yaw_error))
+            self.pose = Pose2D(
+                self.pose.x + f * (t.x - self.pose.x),
+                self.pose.y + f * (t.y - self.pose.y),
+                self.pose.yaw + turn if abs(yaw_error) > self.turn_rad else t.yaw,
+            )
+            self.path.append(self.pose)
+        return np.zeros(20)
+
+
+class FakeKick:
+    def __init__(self) -> None:
+        self.left = -1
+
+    def kick_pose(self, ball, direction, side) -> Pose2D:
+        off = -0.07 if side == "right" else 0.07
+        return Pose2D(ball[0], ball[1], direction).compose(Pose2D(-0.3, -off, 0.0))
+
+    def reset(self, observation, side, strength) -> None:
+        self.left = 3
+
+    @property
+    def done(self) -> bool:
+        return self.left == 0
+
+    def step(self, observation) -> np.ndarray:
+        self.left = max(0, self.left - 1)
+        return np.ones(20)
+
+
+def _approach(walk: GlidingWalk, **kwargs) -> ApproachAndKick:
+    # The zone rule needs measured soles; these tests are about the way, not the hand-over.
+    b = ApproachAndKick(walk, FakeKick(), zone_stop=ZoneStop(enabled=False), **kwargs)
+    b.reset(_obs(0.0), BALL, 0.0, strength=1.0)
+    for k in range(5000):
+        b.step(GameObservation(_obs(k * 0.01), BALL))
+        if b.status is not Status.RUNNING:
+            break
+    return b
+
+
+def _ball_distance(p: Pose2D) -> float:
+    return math.hypot(p.x - BALL[0], p.y - BALL[1])
+
+
+def test_the_detour_waypoint_is_passed_without_stopping() -> None:
+    walk = GlidingWalk(Pose2D(1.8, 0.3, math.pi))  # in front of the ball, facing it
+    b = _approach(walk)
+    assert b.status is Status.DONE
+    (detour, walking_then, _), (final, walking_at_pass, pose_at_pass) = walk.sent
+    assert detour.y > 0.3 and not walking_then  # beside the ball, on the robot's side
+    assert final == b.kick_pose()
+    assert walking_at_pass  # handed the kick pose while it walked: no stop at the waypoint
+    assert pose_at_pass.distance(detour) <= b.detour_pass_m + 1e-9
+    assert pose_at_pass.distance(detour) > 0.01  # before it got there
+    assert len(walk.sent) == 2
+
+
+def test_the_waypoint_is_passed_only_once_the_robot_faces_the_kick() -> None:
+    # Turning slowly, it reaches the waypoint's place long before its heading.
+    walk = GlidingWalk(Pose2D(1.8, 0.3, math.pi), step_m=0.02, turn_rad=0.004)
+    b = _approach(walk)
+    assert b.status is Status.DONE
+    (detour, _, _), (final, walking_at_pass, pose_at_pass) = walk.sent
+    assert final == b.kick_pose() and walking_at_pass
+    assert pose_at_pass.heading_error(detour) <= b.detour_pass_rad + 1e-9
+    assert pose_at_pass.heading_error(detour) > b.detour_pass_rad - 0.01
+    assert pose_at_pass.distance(detour) < 1e-9  # it had stood turning at the waypoint
+
+
+def test_passing_the_waypoint_cuts_the_corner_by_centimetres_only() -> None:
+    # Handed the kick pose before the waypoint, the robot cuts the corner between the
+    # two legs; it must not come much nearer the ball than the way with a stop does.
+    for y0 in (0.3, -0.3, 0.0):
+        ways = []
+        for pass_m in (0.15, None):
+            walk = GlidingWalk(Pose2D(1.8, y0, math.pi))
+            b = _approach(walk, detour_pass_m=pass_m)
+            assert b.status is Status.DONE
+            ways.append(min(_ball_distance(p) for p in walk.path))
+        passing, stopping = ways
+        assert passing >= stopping - 0.025
+        assert passing > 0.28  # feet centre to ball centre: the ball's 0.1 m, a foot, a gap
+
+
+def test_without_passing_the_walk_stops_at_the_waypoint() -> None:
+    walk = GlidingWalk(Pose2D(1.8, 0.3, math.pi))
+    b = _approach(walk, detour_pass_m=None)
+    assert b.status is Status.DONE
+    (detour, _, _), (final, walking_then, pose_then) = walk.sent
+    assert final == b.kick_pose() and not walking_then
+    assert pose_then == detour
+
+
+def test_a_robot_behind_the_ball_walks_straight_to_the_kick_pose() -> None:
+    walk = GlidingWalk(Pose2D(0.2, 0.1, 0.0))
+    b = _approach(walk)
+    assert b.status is Status.DONE
+    assert [s[0] for s in walk.sent] == [b.kick_pose()]
+
+
+@pytest.mark.parametrize("bad", [0.0, -0.1, float("nan"), float("inf")])
+def test_a_pass_distance_that_is_not_positive_is_refused(bad: float) -> None:
+    with pytest.raises(ValueError, match="detour_pass_m must be"):
+        ApproachAndKick(GlidingWalk(Pose2D(0, 0, 0)), FakeKick(), detour_pass_m=bad)
+
+
+@pytest.mark.parametrize("bad", [-0.1, 4.0, float("nan")])
+def test_a_pass_heading_outside_a_half_turn_is_refused(bad: float) -> None:
+    with pytest.raises(ValueError, match="detour_pass_rad must lie in"):
+        ApproachAndKick(GlidingWalk(Pose2D(0, 0, 0)), FakeKick(), detour_pass_rad=bad)
