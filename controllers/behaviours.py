@@ -442,11 +442,13 @@ class ApproachAndKick(_WalkingBehaviour):
     heading within ``detour_pass_rad`` [rad] of the kick's, the walk is handed
     the kick pose while it walks (it replans towards it), so the robot turns on
     the way and arrives behind the ball already facing the kick; the only stop
-    is at the kick pose or in the kick zone. A stop and a restart at the
-    waypoint cost the calibration's approaches that turn more than 90° about
-    2.4 s (controllers/README.md, "Behaviours"); the heading bound keeps the
-    robot from turning beside the ball on its last leg. ``detour_pass_m=None``
-    stops at the waypoint as before. Phases: ``approach``,
+    is at the kick pose or in the kick zone. The stop and restart at the
+    waypoint cost the walk calibration's approaches that turn more than 90°
+    3.0 s on average (15.9 → 12.9 s; controllers/README.md, "Behaviours"). The
+    heading bound is what binds: the robot reaches the waypoint's place before
+    it has turned, and passed on position alone it turned on its sideways last
+    leg beside the ball and pushed it. ``detour_pass_m=None`` stops at the
+    waypoint as before. Phases: ``approach``,
     ``kick``, then ``done``; :attr:`status` as the module says.
 
     The approach walks to the kick pose but hands over to the kick as soon as
