@@ -237,6 +237,21 @@ def test_execute_game_records_a_game_that_cannot_start():
     assert os.environ.get("KICKPLAN_TEST_CRASH") != "1"
 
 
+def test_expert_plays_a_kick_length_no_table_ships_for():
+    # Physics plans with the lengths the robot really kicks (3.4 m where 4 m is asked);
+    # every expert game of such a run was an error until a table was built for it, as
+    # `kickplan evaluate` builds one.
+    from kickplan.game.expert_builder import expert_table_for
+    from kickplan.game.expert_table import default_table_path
+
+    assert default_table_path(3.4) is None
+    spec = layout_games(["attack"], 1, [3.4], ["expert"], 0, 0.3)[0]
+    record = execute_game(spec, ValidateConfig(runner="synthetic")).record
+    assert record["outcome"] != "error", record["error"]
+    assert expert_table_for(3.4) is expert_table_for(3.4)  # built once per process
+    assert expert_table_for(3.4).meta["generator"]["kick_length"] == 3.4
+
+
 # Slow (21 s on 2 cores): Ray's start-up plus two physics games. The default run keeps
 # the synthetic Ray test above and the physics process-pool identity test.
 @pytest.mark.slow

@@ -22,8 +22,8 @@ import numpy as np
 
 from kickplan.errors import InvalidInput
 from kickplan.game.config import GameConfig, GameError
-from kickplan.game.expert_builder import build_expert_table, default_config
-from kickplan.game.expert_table import ExpertTable, default_table_path, load_expert_table
+from kickplan.game.expert_builder import expert_table_for
+from kickplan.game.expert_table import ExpertTable, load_expert_table
 from kickplan.game.layouts import LAYOUT_KINDS, Layout, make_layout, seeded_rng
 from kickplan.game.nearest_possession import nearest_possession
 from kickplan.game.simulator import Game, play
@@ -135,14 +135,8 @@ def expert_tables(cfg: EvalConfig) -> dict[float, ExpertTable]:
     if cfg.expert_table is not None:
         table = load_expert_table(cfg.expert_table)
         return {float(L): table for L in cfg.kick_lengths}
-    out = {}
-    for L in cfg.kick_lengths:
-        path = default_table_path(L)
-        if path is not None:
-            out[float(L)] = load_expert_table(path)
-        else:  # no shipped table for this length: build one the way the shipped ones were
-            out[float(L)] = build_expert_table(default_config(L, cfg.game.params.ball_model))
-    return out
+    # No shipped table for a length: one built the way the shipped ones were.
+    return {float(L): expert_table_for(L, cfg.game.params.ball_model) for L in cfg.kick_lengths}
 
 
 PolicyFactory = Callable[[str, float, GameConfig, "ExpertTable | None"], Policy]

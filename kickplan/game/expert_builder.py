@@ -26,7 +26,7 @@ from kickplan.errors import InvalidInput
 from kickplan.field import DEFAULT_FIELD, Field
 from kickplan.game.expert_table import ExpertTable
 
-__all__ = ["ExpertTableConfig", "build_expert_table"]
+__all__ = ["ExpertTableConfig", "build_expert_table", "expert_table_for"]
 
 
 @dataclass(frozen=True)
@@ -186,3 +186,26 @@ def default_config(kick_length: float, ball_model: BallModel | None = None) -> E
         ball_model.ball_speed if ball_model is not None and ball_model.kind == "constant" else 1.0
     )
     return ExpertTableConfig(kick_length=float(kick_length), ball_speed=speed)
+
+
+_BUILT: dict[tuple[float, float], ExpertTable] = {}
+
+
+def expert_table_for(kick_length: float, ball_model: BallModel | None = None) -> ExpertTable:
+    """The expert's table for ``kick_length`` [m]: the shipped one, else one built now
+    the way the shipped ones were (:func:`default_config`; about a second).
+
+    A physics run plans with the lengths the robot really kicks (3.4 m where 4 m was
+    asked), for which no table ships; every game of a process asks again, so a built
+    table is kept per (length, ball speed) for the process's life (deterministic).
+    """
+    from kickplan.game.expert_table import default_table_path, load_expert_table
+
+    path = default_table_path(kick_length)
+    if path is not None:
+        return load_expert_table(path)
+    cfg = default_config(kick_length, ball_model)
+    key = (cfg.kick_length, cfg.ball_speed)
+    if key not in _BUILT:
+        _BUILT[key] = build_expert_table(cfg)
+    return _BUILT[key]

@@ -8,7 +8,6 @@ field, and for ``expert`` its table.
 
 from __future__ import annotations
 
-from kickplan.game.config import GameError
 from kickplan.game.decision import StrategyContext
 from kickplan.game.strategies import Strategy, load_strategy
 from kickplan.scenario import Scenario
@@ -24,19 +23,20 @@ def strategy_for(
 
     Raises:
         StrategyError: an import path that cannot be imported or built.
-        GameError: an unknown name, or ``expert`` without a table for the length.
+        GameError: an unknown name.
     """
     table = None
     if strategy == "expert":
-        from kickplan.game.expert_table import default_table_path, load_expert_table
+        from kickplan.game.expert_builder import expert_table_for
+        from kickplan.game.expert_table import load_expert_table
 
-        path = config.expert_table or default_table_path(kick_length)
-        if path is None:
-            raise GameError(
-                "expert_table",
-                f"no expert table ships for {kick_length:g} m kicks; give --expert-table",
-            )
-        table = load_expert_table(path)
+        # The robot's kick table caps the length (3.4 m for 4 m asked), for which no
+        # table ships: one is built the way the shipped ones were, as evaluate does.
+        table = (
+            load_expert_table(config.expert_table)
+            if config.expert_table
+            else expert_table_for(kick_length, config.params.ball_model)
+        )
     context = StrategyContext(
         kick_lengths=(float(kick_length),),
         params=config.params,
