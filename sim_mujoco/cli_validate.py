@@ -120,7 +120,8 @@ def add_parser(subparsers: Any) -> argparse.ArgumentParser:
         "--expert-table",
         metavar="PATH",
         type=input_file,
-        help="the expert strategy's table (default: the shipped one of the kick length)",
+        help="the expert strategy's table (default: the shipped one of the kick length, else one "
+        "built for it as the shipped ones were)",
     )
     pl = p.add_argument_group("planner and models")
     pl.add_argument("--heuristic", choices=HEURISTICS, default="paper", help="planner heuristic")
