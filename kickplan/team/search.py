@@ -63,23 +63,26 @@ _TIE_EPS = 1e-12  # the 2D game's tie margin (rules.py): an opponent must be str
 
 
 @kernel()
-def departure_done(o, x0, y0, ready_s, dist_s, way_c, way_s, off_lateral, stance_x1, stance_y1,
-                   stance_x2, stance_y2, head_c1, head_s1, head_c2, head_s2, mate_x, mate_y,
-                   mate_dist, mate_c, mate_s, reach, robot_speed, walk_overhead, walk_turn,
-                   walk_detour, walk_walk):  # fmt: skip
-    """With a walk model: when our kicker is done setting up offset ``o``'s kick from the
-    cell at (x0, y0) [s]. A straight kick: the state's kicker, ready at ``ready_s``,
-    having walked ``dist_s`` along (``way_c``, ``way_s``); a lateral kick:
-    :func:`lateral_setup`."""
+def setup_departure(o, gs, raced, theirs, x0, y0, ready_s, dist_s, way_c, way_s, off_lateral,
+                    stance_x1, stance_y1, stance_x2, stance_y2, head_c1, head_s1, head_c2,
+                    head_s2, mate_x, mate_y, mate_dist, mate_c, mate_s, reach, robot_speed,
+                    walk_overhead, walk_turn, walk_detour, walk_walk):  # fmt: skip
+    """With a walk model: when offset ``o``'s kick from the cell at (x0, y0), labelled
+    ``gs`` [s], leaves (the later of the label and our kicker's set-up) and whether it is
+    stolen (the cell is ``raced`` and an opponent is there, at ``theirs`` [s], strictly
+    before the set-up is done). A straight kick's kicker is the state's, ready at
+    ``ready_s``, having walked ``dist_s`` along (``way_c``, ``way_s``); a lateral kick's:
+    :func:`lateral_setup`. The field and the goal edges both leave this way."""
     if off_lateral[o]:
         done, _, _ = lateral_setup(x0, y0, stance_x1[o], stance_y1[o], stance_x2[o],
                                    stance_y2[o], head_c1[o], head_s1[o], head_c2[o],
                                    head_s2[o], mate_x, mate_y, mate_dist, mate_c, mate_s, reach,
                                    robot_speed, walk_overhead, walk_turn, walk_detour,
                                    walk_walk)  # fmt: skip
-        return done
-    return ready_s + setup_time(walk_overhead, walk_turn, walk_detour, walk_walk, dist_s, way_c,
-                                way_s, head_c1[o], head_s1[o])  # fmt: skip
+    else:
+        done = ready_s + setup_time(walk_overhead, walk_turn, walk_detour, walk_walk, dist_s,
+                                    way_c, way_s, head_c1[o], head_s1[o])  # fmt: skip
+    return (done if done > gs else gs), (raced and theirs < done - _TIE_EPS)
 
 
 @kernel()
@@ -346,14 +349,13 @@ def team_search(
                 dep = gs
                 stolen = False
                 if has_setup:
-                    done = departure_done(o, x0, y0, ready_s, dist_s, way_c, way_s,
-                                          off_lateral, stance_x1, stance_y1, stance_x2,
-                                          stance_y2, head_c1, head_s1, head_c2, head_s2, mate_x,
-                                          mate_y, mate_dist, mate_c, mate_s, reach, robot_speed,
-                                          walk_overhead, walk_turn, walk_detour,
-                                          walk_walk)  # fmt: skip
-                    dep = done if done > gs else gs
-                    stolen = raced and theirs < done - _TIE_EPS
+                    dep, stolen = setup_departure(o, gs, raced, theirs, x0, y0, ready_s, dist_s,
+                                                  way_c, way_s, off_lateral, stance_x1,
+                                                  stance_y1, stance_x2, stance_y2, head_c1,
+                                                  head_s1, head_c2, head_s2, mate_x, mate_y,
+                                                  mate_dist, mate_c, mate_s, reach, robot_speed,
+                                                  walk_overhead, walk_turn, walk_detour,
+                                                  walk_walk)  # fmt: skip
                 elif off_lateral[o]:  # only for edges still open: the stance walk costs time
                     dep = lateral_departure(gs, x0, y0, stance_x1[o], stance_y1[o], stance_x2[o],
                                             stance_y2[o], mate_x, mate_y, reach,
@@ -419,14 +421,13 @@ def team_search(
                 dep = gs
                 stolen = False
                 if has_setup:
-                    done = departure_done(o, x0, y0, ready_s, dist_s, way_c, way_s,
-                                          off_lateral, stance_x1, stance_y1, stance_x2,
-                                          stance_y2, head_c1, head_s1, head_c2, head_s2, mate_x,
-                                          mate_y, mate_dist, mate_c, mate_s, reach, robot_speed,
-                                          walk_overhead, walk_turn, walk_detour,
-                                          walk_walk)  # fmt: skip
-                    dep = done if done > gs else gs
-                    stolen = raced and theirs < done - _TIE_EPS
+                    dep, stolen = setup_departure(o, gs, raced, theirs, x0, y0, ready_s, dist_s,
+                                                  way_c, way_s, off_lateral, stance_x1,
+                                                  stance_y1, stance_x2, stance_y2, head_c1,
+                                                  head_s1, head_c2, head_s2, mate_x, mate_y,
+                                                  mate_dist, mate_c, mate_s, reach, robot_speed,
+                                                  walk_overhead, walk_turn, walk_detour,
+                                                  walk_walk)  # fmt: skip
                 elif off_lateral[o]:  # only for edges still open: the stance walk costs time
                     dep = lateral_departure(gs, x0, y0, stance_x1[o], stance_y1[o], stance_x2[o],
                                             stance_y2[o], mate_x, mate_y, reach,
