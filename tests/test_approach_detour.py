@@ -6,6 +6,7 @@ import math
 
 import numpy as np
 import pytest
+from test_controllers_behaviours import FakeKick
 
 from controllers import ApproachAndKick, GameObservation, Observation, Pose2D, Status
 from controllers.behaviours import ZoneStop
@@ -67,29 +68,9 @@ class GlidingWalk:
         return np.zeros(20)
 
 
-class FakeKick:
-    def __init__(self) -> None:
-        self.left = -1
-
-    def kick_pose(self, ball, direction, side) -> Pose2D:
-        off = -0.07 if side == "right" else 0.07
-        return Pose2D(ball[0], ball[1], direction).compose(Pose2D(-0.3, -off, 0.0))
-
-    def reset(self, observation, side, strength) -> None:
-        self.left = 3
-
-    @property
-    def done(self) -> bool:
-        return self.left == 0
-
-    def step(self, observation) -> np.ndarray:
-        self.left = max(0, self.left - 1)
-        return np.ones(20)
-
-
 def _approach(walk: GlidingWalk, **kwargs) -> ApproachAndKick:
     # The zone rule needs measured soles; these tests are about the way, not the hand-over.
-    b = ApproachAndKick(walk, FakeKick(), zone_stop=ZoneStop(enabled=False), **kwargs)
+    b = ApproachAndKick(walk, FakeKick(ticks=3), zone_stop=ZoneStop(enabled=False), **kwargs)
     b.reset(_obs(0.0), BALL, 0.0, strength=1.0)
     for k in range(5000):
         b.step(GameObservation(_obs(k * 0.01), BALL))
@@ -161,10 +142,10 @@ def test_a_robot_behind_the_ball_walks_straight_to_the_kick_pose() -> None:
 @pytest.mark.parametrize("bad", [0.0, -0.1, float("nan"), float("inf")])
 def test_a_pass_distance_that_is_not_positive_is_refused(bad: float) -> None:
     with pytest.raises(ValueError, match="detour_pass_m must be"):
-        ApproachAndKick(GlidingWalk(Pose2D(0, 0, 0)), FakeKick(), detour_pass_m=bad)
+        ApproachAndKick(GlidingWalk(Pose2D(0, 0, 0)), FakeKick(ticks=3), detour_pass_m=bad)
 
 
 @pytest.mark.parametrize("bad", [-0.1, 4.0, float("nan")])
 def test_a_pass_heading_outside_a_half_turn_is_refused(bad: float) -> None:
     with pytest.raises(ValueError, match="detour_pass_rad must lie in"):
-        ApproachAndKick(GlidingWalk(Pose2D(0, 0, 0)), FakeKick(), detour_pass_rad=bad)
+        ApproachAndKick(GlidingWalk(Pose2D(0, 0, 0)), FakeKick(ticks=3), detour_pass_rad=bad)
