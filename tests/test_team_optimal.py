@@ -108,6 +108,22 @@ def _check_plan(plan, expected, problem, mates) -> None:
     assert plan.kicks[-1].goal and plan.kicks[-1].receiver is None
 
 
+def _plan_checked(seed, lengths, decel, heuristic, lateral=(), setup=None):
+    """Plan the random problem and check the plan against the reference optimum; returns
+    the plan, the problem and its inputs, or None where both find no path."""
+    problem, d = _random_problem(seed, lengths, decel, lateral, setup)
+    expected = _reference(seed, lengths, decel, lateral, setup)
+    planner = TeamPlanner(
+        _kick_types(lengths, lateral), d["params"], SMALL_FIELD, heuristic=heuristic
+    )
+    plan = planner.plan(d["ball"], d["mates"], d["opps"], d["keeper"])
+    if expected is None:
+        assert plan.status == "no_path"
+        return None
+    _check_plan(plan, expected, problem, d["mates"])
+    return plan, problem, d
+
+
 CASES = [
     (seed, lengths, decel)
     for seed, (lengths, decel) in enumerate(
@@ -119,16 +135,7 @@ CASES = [
 @pytest.mark.parametrize("heuristic", ["admissible", "zero"])
 @pytest.mark.parametrize("seed,lengths,decel", CASES)
 def test_team_plan_is_the_reference_optimum(seed, lengths, decel, heuristic) -> None:
-    problem, d = _random_problem(seed, lengths, decel)
-    expected = _reference(seed, lengths, decel)
-    planner = TeamPlanner(
-        kick_types_from_lengths(lengths), d["params"], SMALL_FIELD, heuristic=heuristic
-    )
-    plan = planner.plan(d["ball"], d["mates"], d["opps"], d["keeper"])
-    if expected is None:
-        assert plan.status == "no_path"
-        return
-    _check_plan(plan, expected, problem, d["mates"])
+    _plan_checked(seed, lengths, decel, heuristic)
 
 
 #: Lateral kicks alone, beside a straight kick, and with the very ring of a straight
@@ -154,16 +161,7 @@ LATERAL_CASES = [
 def test_team_plan_with_lateral_kicks_is_the_reference_optimum(
     seed, lengths, decel, lateral, heuristic
 ) -> None:
-    problem, d = _random_problem(seed, lengths, decel, lateral)
-    expected = _reference(seed, lengths, decel, lateral)
-    planner = TeamPlanner(
-        _kick_types(lengths, lateral), d["params"], SMALL_FIELD, heuristic=heuristic
-    )
-    plan = planner.plan(d["ball"], d["mates"], d["opps"], d["keeper"])
-    if expected is None:
-        assert plan.status == "no_path"
-        return
-    _check_plan(plan, expected, problem, d["mates"])
+    _plan_checked(seed, lengths, decel, heuristic, lateral)
 
 
 def test_lateral_cases_use_the_lateral_kick() -> None:
@@ -237,16 +235,10 @@ SETUP_CASES = [
 def test_team_plan_with_a_walk_model_is_the_reference_optimum(
     seed, lengths, decel, lateral, setup, heuristic
 ) -> None:
-    problem, d = _random_problem(seed, lengths, decel, lateral, setup)
-    expected = _reference(seed, lengths, decel, lateral, setup)
-    planner = TeamPlanner(
-        _kick_types(lengths, lateral), d["params"], SMALL_FIELD, heuristic=heuristic
-    )
-    plan = planner.plan(d["ball"], d["mates"], d["opps"], d["keeper"])
-    if expected is None:
-        assert plan.status == "no_path"
+    checked = _plan_checked(seed, lengths, decel, heuristic, lateral, setup)
+    if checked is None:
         return
-    _check_plan(plan, expected, problem, d["mates"])
+    plan, problem, d = checked
     # Each kick leaves once its kicker is done setting up: no earlier than its walk
     # there plus the overhead, the one term every kick pays.
     overhead = setup[0]
