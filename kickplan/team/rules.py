@@ -27,6 +27,7 @@ __all__ = [
     "zones_near",
     "stance_time",
     "lateral_departure",
+    "opponent_first",
     "pose_to",
     "setup_time",
     "lateral_setup",
@@ -98,10 +99,11 @@ def touch(c, x, y, ready, receiver, contested, opp_time, known, mate_x, mate_y, 
     known[c] = True
 
 
-def opponent_first(opp_time: float, done: float) -> bool:
+@kernel()
+def opponent_first(opp_time, done):
     """Whether an opponent at ``opp_time`` [s] touches the ball before our kicker is done
-    at ``done`` [s] (strictly first, the 2D game's margin); :func:`team_search` writes
-    the same test inline."""
+    at ``done`` [s] (strictly first, the 2D game's margin): the search's steal and the
+    plan's rebuild of it."""
     return opp_time < done - _TIE_EPS
 
 

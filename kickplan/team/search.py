@@ -41,6 +41,7 @@ from kickplan.team.rules import (
     count_zones_first,
     lateral_departure,
     lateral_setup,
+    opponent_first,
     pose_to,
     setup_floor,
     setup_time,
@@ -82,7 +83,7 @@ def setup_departure(o, gs, raced, theirs, x0, y0, ready_s, dist_s, way_c, way_s,
     else:
         done = ready_s + setup_time(walk_overhead, walk_turn, walk_detour, walk_walk, dist_s,
                                     way_c, way_s, head_c1[o], head_s1[o])  # fmt: skip
-    return (done if done > gs else gs), (raced and theirs < done - _TIE_EPS)
+    return (done if done > gs else gs), (raced and opponent_first(theirs, done))
 
 
 @kernel()
