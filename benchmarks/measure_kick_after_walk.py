@@ -5,7 +5,8 @@ Each trial stages the default field, turf and ball with one kid-size robot,
 ``sim_mujoco.walk_calibration.run_approach`` does: a
 :class:`sim_mujoco.match.walking.HorizonWalk`, the kid-size
 :class:`controllers.KickController`, the shipped strong table and
-:class:`sim_mujoco.match.teamplay.StrikerWay`'s way to the kick pose, driven by
+the engine's default way to the kick pose
+(:func:`sim_mujoco.walk_calibration.engine_waypoints`), driven by
 :class:`controllers.ApproachAndKick` with its default :class:`ZoneStop` hand-over.
 The kick's length is ``--length`` clamped to the table as the engine clamps it
 (4 m: the table's longest, near full strength). The run goes on through the
@@ -102,9 +103,9 @@ def trial(
     from controllers.placo_model import joint_vector
     from kickplan.field import DEFAULT_FIELD
     from kickplan.scenario import Scenario
-    from sim_mujoco.match.teamplay import StrikerWay
     from sim_mujoco.match.walking import HorizonWalk
     from sim_mujoco.scene import SceneConfig
+    from sim_mujoco.walk_calibration import engine_waypoints
     from sim_mujoco.world import World
 
     bx, by = BALL_IN_FIELD
@@ -125,7 +126,9 @@ def trial(
         timeouts=ApproachTimeouts(approach=40.0),
         field=DEFAULT_FIELD,
         detour_clearance=DESCRIPTION.detour_clearance,
-        waypoints=StrikerWay(ROBOT, lambda _name: [], DEFAULT_FIELD),
+        # The games' way round the ball (the default MatchConfig's), as the walk
+        # calibration takes it.
+        waypoints=engine_waypoints(),
     )
     # The engine's clamp: a length the table does not reach is kicked at its longest.
     used = min(max(length, table.shortest), table.longest)
